@@ -19,7 +19,7 @@ namespace tidesurf::dem {
 
 namespace {
 constexpr char kMagic[17] = "TIDESURF-DEM-BED";
-constexpr std::uint32_t kVersion = 2;
+constexpr std::uint32_t kVersion = 3;  // 3: frozen flags and skipped time
 
 /// A pair as stored: the cached per-pair constants are recomputed on load.
 struct PairRecord {
@@ -143,6 +143,7 @@ void DemSystem::save(const std::string& path) const {
   }
   w.vec(rec); w.vec(pairs_.history); w.vec(pairs_.touching);
   w.vec(floor_hist_); w.vec(floor_touch_);
+  w.vec(p_.frozen); w.put(skipped_time_);
 
   const std::string tmp = path + ".tmp";
   {
@@ -175,9 +176,9 @@ DemSystem DemSystem::load(const std::string& path) {
   f.read(reinterpret_cast<char*>(&sum), sizeof sum);
   if (!f || std::memcmp(magic, kMagic, 16) != 0)
     throw DemFileError("DEM bed file " + path + ": not a tidesurf DEM bed (bad header)");
-  if (ver != kVersion && ver != 1)
+  if (ver < 1 || ver > kVersion)
     throw DemFileError("DEM bed file " + path + ": version " + std::to_string(ver) +
-                       ", this build reads versions 1 and " + std::to_string(kVersion));
+                       ", this build reads versions 1 to " + std::to_string(kVersion));
   std::vector<char> buf(size);
   f.read(buf.data(), static_cast<std::streamsize>(size));
   if (!f || static_cast<std::uint64_t>(f.gcount()) != size)
@@ -214,6 +215,12 @@ DemSystem DemSystem::load(const std::string& path) {
   r.vec(s.pairs_.history, rec.size());
   r.vec(s.pairs_.touching, rec.size());
   r.vec(s.floor_hist_, n); r.vec(s.floor_touch_, n);
+  if (ver >= 3) {
+    r.vec(s.p_.frozen, n);
+    s.skipped_time_ = r.get<double>();
+  } else {
+    s.p_.frozen.assign(n, 0);
+  }
   if (r.pos != buf.size())
     throw DemFileError("DEM bed file " + path + ": " + std::to_string(buf.size() - r.pos) +
                        " unexpected trailing bytes");

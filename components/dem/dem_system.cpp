@@ -92,6 +92,10 @@ void DemSystem::initialize_forces() {
   // Springs are not advanced by this evaluation (spring_dt = 0): it only fills the forces
   // needed by the first half kick.
   compute_forces(0.0);
+  restart_energy_account();
+}
+
+void DemSystem::restart_energy_account() {
   energy0_ = kinetic_energy() + elastic_energy();
   work_ = 0;
   work_abs_ = 0;
@@ -117,9 +121,7 @@ void DemSystem::set_stiffness(double k_n, double dt) {
   c_.rule = "k_n = " + std::to_string(k_n) + " N/m, dt = " + std::to_string(dt) +
             " s (set_stiffness)";
   compute_forces(0.0);
-  energy0_ = kinetic_energy() + elastic_energy();
-  work_ = 0;
-  work_abs_ = 0;
+  restart_energy_account();
 }
 
 void DemSystem::reset_clock(double t0) {
@@ -130,15 +132,13 @@ void DemSystem::reset_clock(double t0) {
 void DemSystem::set_velocity(std::size_t i, const Vec3& v) {
   p_.vx[i] = v.x(); p_.vy[i] = v.y(); p_.vz[i] = v.z();
   pvx_[i] = v.x(); pvy_[i] = v.y(); pvz_[i] = v.z();
-  energy0_ = kinetic_energy() + elastic_energy();
-  work_ = work_abs_ = 0;
+  restart_energy_account();
 }
 
 void DemSystem::set_spin(std::size_t i, const Vec3& w) {
   p_.wx[i] = w.x(); p_.wy[i] = w.y(); p_.wz[i] = w.z();
   pwx_[i] = w.x(); pwy_[i] = w.y(); pwz_[i] = w.z();
-  energy0_ = kinetic_energy() + elastic_energy();
-  work_ = work_abs_ = 0;
+  restart_energy_account();
 }
 
 Vec3 DemSystem::unwrapped_position(std::size_t i) const {
@@ -242,7 +242,7 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
       const long kend = std::min(n, (b + 1) * kBlock);
       for (long k = b * kBlock; k < kend; ++k) {
         double F[3] = {0, 0, 0}, T[3] = {0, 0, 0};
-        if (p_.lofted[k]) {
+        if (p_.lofted[k] || p_.frozen[k]) {  // fixed: their forces move nothing
           p_.fx[k] = p_.fy[k] = p_.fz[k] = p_.tx[k] = p_.ty[k] = p_.tz[k] = 0;
           continue;
         }
@@ -306,10 +306,6 @@ void DemSystem::step(long n) {
   for (long s = 0; s < n; ++s) step_once();
 }
 
-void DemSystem::advance_to(double t) {
-  while (t_ < t - 1e-9 * c_.dt) step_once();
-}
-
 void DemSystem::step_once() {
   const double dt = c_.dt, hdt = 0.5 * dt;
   const long n = static_cast<long>(size());
@@ -328,7 +324,7 @@ void DemSystem::step_once() {
     double P[3] = {0, 0, 0};
     const long kend = std::min(n, (b + 1) * kBlock);
     for (long k = b * kBlock; k < kend; ++k) {
-      if (p.lofted[k]) continue;
+      if (p.lofted[k] || p.frozen[k]) continue;
       const double im = 1.0 / p.mass[k], iI = 1.0 / p.inertia[k];
       const double ax = p.fx[k] * im + g0x, ay = p.fy[k] * im + g0y, az = p.fz[k] * im + g0z;
       const double bx = p.tx[k] * iI, by = p.ty[k] * iI, bz = p.tz[k] * iI;

@@ -33,6 +33,24 @@ class DemFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// Shortcut "quiescent skip": while the whole bed is at rest and the drive g(t) has changed by
+/// less than `wake_change` |g| since, nothing would happen but elastic adjustments far below
+/// the grain scale, so advance_to() jumps the clock to the time the change first exceeds it
+/// (or to the target time) instead of integrating. The bed then answers the accumulated change
+/// as a step, integrates until it is at rest again, and jumps again. "At rest" is a property
+/// of the state alone (every non-frozen grain slower than `rest_speed`, translation and R|w|,
+/// and every net acceleration |F/m + g| below `rest_acceleration` |g|), tested every
+/// `check_interval` steps; since rest_acceleration <= wake_change / 2, a jump always leaves an
+/// imbalance that the next test sees. Memoryless, so checkpoints need nothing extra and a
+/// resumed run stays bitwise identical. Its error is measured (docs/accuracy-vs-speed.md).
+struct QuiescentSkip {
+  double wake_change = 0.0;        ///< fraction of |g|; 0 = off
+  double rest_speed = 1e-7;        ///< m/s
+  double rest_acceleration = 1e-4; ///< fraction of |g|; at most wake_change / 2
+  long check_interval = 100;       ///< steps between rest tests, >= 1
+  double scan_step = 1.0;          ///< s, resolution of the search for the wake time
+};
+
 class DemSystem {
  public:
   /// External acceleration (m/s^2, patch frame) as a function of the simulation time (s).
@@ -59,6 +77,13 @@ class DemSystem {
   /// OpenMP threads used by this system (0 = OpenMP default, or 1 below 2048 particles).
   /// Results do not depend on it.
   void set_threads(int n) { threads_ = n; }
+  /// Enables (wake_change > 0) or disables the quiescent-skip shortcut of advance_to().
+  /// Throws std::invalid_argument for inconsistent options. Not stored in files.
+  void set_quiescent_skip(const QuiescentSkip& q);
+  /// Freezes every particle whose centre is below z (m): the frozen substrate shortcut. Frozen
+  /// grains stay where they are with zero velocity, act as fixed obstacles, and their mutual
+  /// pairs leave the neighbour list. Irreversible; stored in checkpoints. Returns the count.
+  std::size_t freeze_below(double z);
 
   // ---- state ----
   std::size_t size() const { return p_.size(); }
@@ -92,6 +117,11 @@ class DemSystem {
   std::size_t floor_contact_count() const;  ///< particles touching the floor
   std::size_t pair_list_size() const { return pairs_.size(); }
   std::size_t lofted_count() const;
+  std::size_t frozen_count() const;
+  /// Simulated time skipped by the quiescent-skip shortcut since construction, s.
+  double skipped_time() const { return skipped_time_; }
+  /// True when the bed is at rest in the sense of QuiescentSkip (whatever its wake_change).
+  bool at_rest() const;
   std::int64_t rebuild_count() const { return nrebuild_; }
   /// Largest overlap / smaller radius at the last force evaluation.
   double max_overlap_ratio() const { return max_overlap_; }
@@ -118,6 +148,11 @@ class DemSystem {
   void check_energy();
   [[noreturn]] void overlap_failure() const;
   int threads() const;
+  /// Quiescent skip: the first scan time in (t_, t_end) where |g - g(t_)| > wake_change |g(t_)|,
+  /// or t_end.
+  double wake_time(double t_end) const;
+  /// Resets the energy bookkeeping to the current state (after an intervention).
+  void restart_energy_account();
 
   DemParams params_;
   ContactConstants c_;
@@ -140,6 +175,8 @@ class DemSystem {
   double work_ = 0;        // external work since the reference
   double work_abs_ = 0;    // sum of |work increments|, the energy scale of the check
   int threads_ = 0;
+  QuiescentSkip quiet_;
+  double skipped_time_ = 0;
   std::vector<double> scratch_;  // per-block momentum partial sums of a step
 };
 

@@ -117,6 +117,7 @@ void for_candidates(const Grid& g, const Particles& p, std::size_t i, double Lx,
         for (std::size_t m = g.start[cell]; m < g.start[cell + 1]; ++m) {
           const std::int32_t j = g.members[m];
           if (static_cast<std::size_t>(j) <= i) continue;
+          if (p.frozen[i] && p.frozen[j]) continue;  // two fixed obstacles exert nothing that matters
           const double ddx = p.x[j] + sx - xi, ddy = p.y[j] + sy - yi, ddz = p.z[j] - zi;
           const double cut = ri + p.radius[j] + skin;
           if (ddx * ddx + ddy * ddy + ddz * ddz < cut * cut) visit(j, sx, sy);

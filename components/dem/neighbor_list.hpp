@@ -44,7 +44,8 @@ struct PairList {
   long find(std::int32_t i, std::int32_t j) const;
 };
 
-/// Builds the pair list of all non-lofted particles closer than R_i + R_j + skin, with
+/// Builds the pair list of all non-lofted particles closer than R_i + R_j + skin (except pairs
+/// of two frozen particles), with
 /// positions already wrapped into [0, Lx) x [0, Ly). Histories (and touching flags) of pairs
 /// present in `old` are carried over; new pairs start with zero history.
 /// Throws std::invalid_argument when the box is narrower than 3 cells (2 R_max + skin each),

@@ -21,6 +21,9 @@ struct Particles {
   std::vector<double> inertia;     ///< kg m^2, 2/5 m R^2 (solid sphere)
   std::vector<std::int64_t> ix, iy;  ///< periodic image counters
   std::vector<std::uint8_t> lofted;  ///< 1 once the particle rose above the ceiling
+  /// 1 for a particle of the frozen substrate (DemSystem::freeze_below): held fixed, still an
+  /// obstacle to the others, never integrated; pairs of two frozen particles are not listed.
+  std::vector<std::uint8_t> frozen;
 
   std::size_t size() const { return x.size(); }
 
@@ -31,6 +34,7 @@ struct Particles {
     ix.assign(n, 0);
     iy.assign(n, 0);
     lofted.assign(n, 0);
+    frozen.assign(n, 0);
   }
 };
 

@@ -38,6 +38,16 @@ void declare_patch_parameters(ParameterSet& p) {
          "Shortcut: patches whose initial slope rounds to the same value at this step (and |g| within 1 %) reuse "
          "one tilted bed (0: only identical ones).")
       .at_least(0);
+  p.real("quiescent_skip", "1", "0",
+         "Shortcut: while the bed is at rest, skip simulated time until the drive has changed by this fraction of "
+         "|g| (0: off; 1e-3 is about 0.06 deg of tilt).")
+      .range(0, 0.1);
+  p.real("rest_speed", "m/s", "1e-7 m/s", "Quiescent skip: at rest needs every grain slower than this "
+         "(translation and R|w|).").above(0);
+  p.real("rest_acceleration", "1", "1e-4", "Quiescent skip: at rest also needs every net acceleration "
+         "|F/m + g| below this fraction of |g| (at most half of quiescent_skip).").above(0);
+  p.real("freeze_depth", "m", "0 m", "Shortcut: freeze the grains whose centre lies deeper than this below the bed "
+         "surface when the tilt starts (0: off).").at_least(0);
   p.path("cache_dir", "", "Folder of cached beds and tilted beds (default: DIR/bed_cache).").optional_value();
   p.integer("threads", "0", "Threads of one patch (0: all; results do not depend on it).").at_least(0);
 }
@@ -76,6 +86,13 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
   P.tilt_reuse_deg = p.real("tilt_reuse") * 180.0 / 3.14159265358979323846;
   P.cache_dir = p.has("cache_dir") ? p.string("cache_dir") : out_dir + "/bed_cache";
   P.threads = static_cast<int>(p.integer("threads"));
+  P.quiescent.wake_change = p.real("quiescent_skip");
+  P.quiescent.rest_speed = p.real("rest_speed");
+  P.quiescent.rest_acceleration = p.real("rest_acceleration");
+  if (P.quiescent.wake_change > 0 && P.quiescent.rest_acceleration > 0.5 * P.quiescent.wake_change)
+    p.fail("rest_acceleration", "rest_acceleration must be at most half of quiescent_skip (" +
+                                    std::to_string(P.quiescent.wake_change) + ") when the skip is on");
+  P.freeze_depth = p.real("freeze_depth");
   try {
     dem::validate(P.params);
   } catch (const std::invalid_argument& e) {

@@ -34,6 +34,13 @@ Vec3 tilted(const Vec3& a0, double fraction) {
   return mag * Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), -std::cos(theta));
 }
 
+// The shortcuts change the result: they are part of every cache and checkpoint key.
+void add_shortcuts(Digest& d, const PatchProtocol& P) {
+  const QuiescentSkip& q = P.quiescent;
+  for (double v : {q.wake_change, q.rest_speed, q.rest_acceleration, q.scan_step, P.freeze_depth}) d.add_value(v);
+  d.add_value(static_cast<std::uint64_t>(q.check_interval));
+}
+
 }  // namespace
 
 void write_moved_csv(const std::string& path, const std::vector<MovedRow>& rows) {
@@ -119,6 +126,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   Digest ekey;
   ekey.add(bkey);
   for (double v : {P.tilt_time, P.settle_time, P.record_interval, P.threshold, t0, t1, a0.x(), a0.y(), a0.z()}) ekey.add_value(v);
+  add_shortcuts(ekey, P);
   for (int k = 1; k <= 16; ++k) {  // a fingerprint of the drive itself
     Vec3 a = encounter(t0 + (t1 - t0) * k / 16.0);
     ekey.add_value(a.x()), ekey.add_value(a.y()), ekey.add_value(a.z());
@@ -138,6 +146,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     tkey.add(bkey);
     tkey.add_value(P.tilt_time);
     tkey.add_value(P.settle_time);
+    if (P.quiescent.wake_change > 0 || P.freeze_depth > 0) add_shortcuts(tkey, P);  // old keys stay valid
     Vec3 key_a0 = a0;
     if (P.tilt_reuse_deg > 0) {
       double slope = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * 180 / M_PI;
@@ -158,6 +167,12 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     if (run.bed.depth == 0) run.bed = measure_bed(s);  // loaded from the cache: measure it again
     run.bed_kinetic_energy = s.kinetic_energy();
     if (P.threads > 0) s.set_threads(P.threads);
+    s.set_quiescent_skip(P.quiescent);
+    if (P.freeze_depth > 0) {
+      const std::size_t nf = s.freeze_below(run.bed.depth - P.freeze_depth);
+      say("frozen substrate: " + std::to_string(nf) + " of " + std::to_string(s.size()) +
+          " grains deeper than " + std::to_string(P.freeze_depth) + " m below the surface");
+    }
     // Tilt, then settle under the facet's initial acceleration.
     s.reset_clock(0.0);
     const double T = P.tilt_time;
@@ -172,6 +187,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     return s;
   }();
   if (P.threads > 0) sys.set_threads(P.threads);
+  sys.set_quiescent_skip(P.quiescent);
   if (run.rows.empty()) {
     // Fresh encounter: the clock is the tape's, displacements count from here.
     sys.reset_clock(t0);
@@ -207,6 +223,9 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   run.steps = sys.steps_taken();
   run.dt = sys.dt();
   run.k_n = sys.k_n();
+  run.skipped_time = sys.skipped_time();
+  run.simulated_time = P.tilt_time + P.settle_time + (t1 - t0);
+  run.frozen = sys.frozen_count();
   // The encounter is done: its checkpoint is no longer needed.
   std::error_code ec;
   fs::remove(enc_ckpt, ec);

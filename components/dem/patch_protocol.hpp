@@ -28,6 +28,12 @@ struct PatchProtocol {
   /// Reuse a tilted+settled bed for any patch whose initial slope and |g| round to the same
   /// values at this resolution (deg; 0: only identical ones). A shortcut with a measured error.
   double tilt_reuse_deg = 0.0;
+  /// Shortcut: skip simulated time while the bed is at rest (DemSystem QuiescentSkip; off
+  /// when wake_change = 0). Used in every stage.
+  QuiescentSkip quiescent;
+  /// Shortcut: freeze the grains whose centre lies deeper than this below the bed surface
+  /// (m, from the bed's depth) at the start of the tilt (0: off).
+  double freeze_depth = 0.0;
   int threads = 0;
 };
 
@@ -50,6 +56,9 @@ struct PatchRun {
   std::size_t lofted = 0;
   std::int64_t steps = 0;
   double dt = 0, k_n = 0;
+  double skipped_time = 0;           ///< s of the tilt, settle and encounter skipped at rest
+  double simulated_time = 0;         ///< s of the tilt, settle and encounter in all
+  std::size_t frozen = 0;            ///< grains of the frozen substrate
   std::string notes;                 ///< cache hits, resumes (for logs)
 };
 

@@ -158,6 +158,9 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
   j["steps"] = static_cast<long>(run.steps);
   j["dt_s"] = run.dt;
   j["k_n_Npm"] = run.k_n;
+  j["simulated_time_s"] = run.simulated_time;
+  j["skipped_time_s"] = run.skipped_time;
+  j["frozen_count"] = static_cast<long>(run.frozen);
   j["settled_kinetic_energy_J"] = run.settled_kinetic_energy;
   j["final_kinetic_energy_J"] = run.rows.empty() ? 0.0 : run.rows.back().kinetic_energy;
   Json& bed = j["bed"];

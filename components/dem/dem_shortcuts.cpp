@@ -1,0 +1,97 @@
+// Shortcuts that skip work the physics does not need (DESIGN.md "Accuracy against speed"):
+// the quiescent skip of advance_to() and the frozen substrate. Each is off by default and has
+// its error measured against the full computation (docs/accuracy-vs-speed.md).
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "components/dem/dem_system.hpp"
+
+namespace tidesurf::dem {
+
+void DemSystem::set_quiescent_skip(const QuiescentSkip& q) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("quiescent skip: " + what); };
+  if (!(q.wake_change >= 0)) bad("wake_change must be >= 0 (0 = off)");
+  if (q.wake_change > 0) {
+    if (!(q.rest_speed > 0)) bad("rest_speed must be > 0 m/s");
+    if (!(q.rest_acceleration > 0) || !(q.rest_acceleration <= 0.5 * q.wake_change))
+      bad("rest_acceleration (" + std::to_string(q.rest_acceleration) +
+          " of |g|) must be > 0 and at most half of wake_change (" + std::to_string(q.wake_change) +
+          "), so that the bed cannot count as at rest right after the drive changed");
+    if (q.check_interval < 1) bad("check_interval must be >= 1 step");
+    if (!(q.scan_step > 0)) bad("scan_step must be > 0 s");
+  }
+  quiet_ = q;
+}
+
+std::size_t DemSystem::freeze_below(double z) {
+  std::size_t count = 0;
+  for (std::size_t k = 0; k < size(); ++k) {
+    if (p_.lofted[k] || p_.frozen[k] || !(p_.z[k] < z)) continue;
+    p_.frozen[k] = 1;
+    p_.vx[k] = p_.vy[k] = p_.vz[k] = p_.wx[k] = p_.wy[k] = p_.wz[k] = 0;
+    pvx_[k] = pvy_[k] = pvz_[k] = pwx_[k] = pwy_[k] = pwz_[k] = 0;
+    ++count;
+  }
+  // Drop the frozen-frozen pairs now, and restart the energy account: the frozen grains'
+  // kinetic energy left the system by fiat, not through the contacts.
+  rebuild();
+  compute_forces(0.0);
+  restart_energy_account();
+  return count;
+}
+
+std::size_t DemSystem::frozen_count() const {
+  std::size_t c = 0;
+  for (auto f : p_.frozen) c += f;
+  return c;
+}
+
+bool DemSystem::at_rest() const {
+  const long n = static_cast<long>(size());
+  const double gx = g_last_.x(), gy = g_last_.y(), gz = g_last_.z();
+  const double g2 = gx * gx + gy * gy + gz * gz;
+  double v2 = 0, a2 = 0;
+#pragma omp parallel for schedule(static) num_threads(threads()) reduction(max : v2, a2)
+  for (long k = 0; k < n; ++k) {
+    if (p_.lofted[k] || p_.frozen[k]) continue;
+    const double R = p_.radius[k], im = 1.0 / p_.mass[k];
+    const double vt = p_.vx[k] * p_.vx[k] + p_.vy[k] * p_.vy[k] + p_.vz[k] * p_.vz[k];
+    const double vr = R * R * (p_.wx[k] * p_.wx[k] + p_.wy[k] * p_.wy[k] + p_.wz[k] * p_.wz[k]);
+    const double ax = p_.fx[k] * im + gx, ay = p_.fy[k] * im + gy, az = p_.fz[k] * im + gz;
+    v2 = std::max(v2, std::max(vt, vr));
+    a2 = std::max(a2, ax * ax + ay * ay + az * az);
+  }
+  const double vs = quiet_.rest_speed, as = quiet_.rest_acceleration;
+  return v2 < vs * vs && a2 < as * as * g2;
+}
+
+double DemSystem::wake_time(double t_end) const {
+  const Vec3 g0 = accel_(t_);
+  const double tol = quiet_.wake_change * g0.norm();
+  for (double t = t_ + quiet_.scan_step; t < t_end; t += quiet_.scan_step)
+    if ((accel_(t) - g0).norm() > tol) return t;
+  return t_end;
+}
+
+void DemSystem::advance_to(double t) {
+  const double eps = 1e-9 * c_.dt;
+  while (t_ < t - eps) {
+    // The rest test runs on the step grid (nstep_), never on wall-clock or call boundaries,
+    // so a resumed run makes the same decisions as an uninterrupted one.
+    if (quiet_.wake_change > 0 && nstep_ % quiet_.check_interval == 0 && at_rest()) {
+      const double t_wake = wake_time(t);
+      if (t_wake > t_ + c_.dt) {
+        skipped_time_ += t_wake - t_;
+        t_ = t_wake;
+        g_last_ = accel_(t_);  // the kick of the next step sees the changed drive
+        if (t_ >= t - eps) break;
+        // Fall through to a step: the bed must answer the changed drive before the next test.
+      }
+    }
+    step_once();
+  }
+}
+
+}  // namespace tidesurf::dem

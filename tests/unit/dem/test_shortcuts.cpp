@@ -1,0 +1,207 @@
+// The work-skipping shortcuts of the engine: the quiescent skip (jump the clock while the bed
+// is at rest and the drive has barely changed) and the frozen substrate. Both must leave the
+// physics that matters unchanged: when a grain starts to move, and where it ends.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+
+#include "components/dem/bed_builder.hpp"
+#include "components/dem/dem_system.hpp"
+#include "dem_test_util.hpp"
+
+using namespace tidesurf;
+using namespace tidesurf::dem;
+
+namespace {
+constexpr double kR = 0.1;     // m
+constexpr double kG = 1.0;     // m/s^2
+constexpr double kRho = 3000;  // kg/m^3
+constexpr double kDeg = constants::pi / 180.0;
+
+DemParams floor_params() {
+  DemParams p = tidesurf::dem::testing::free_space_params(0.55, 0.1);
+  p.floor = true;
+  return p;
+}
+
+/// One sphere on the floor, g = kG tilting towards +x at a constant rate from 0 to theta_max
+/// over `ramp` s, then held. The rolling cap holds it up to tan(theta) = mu_r beta
+/// (test_friction.cpp derives it), so it starts to roll at t = ramp theta_c / theta_max.
+DemSystem tilting_sphere(double theta_max, double ramp) {
+  const DemParams p = floor_params();
+  DemSystem probe(p, {kR}, {Vec3(1, 1, kR)}, kRho);
+  const double x0 = probe.mass(0) * kG / probe.k_n();
+  DemSystem s(p, {kR}, {Vec3(1, 1, kR - x0)}, kRho);
+  s.set_acceleration([theta_max, ramp](double t) {
+    const double a = theta_max * std::min(1.0, t / ramp);
+    return Vec3(kG * std::sin(a), 0.0, -kG * std::cos(a));
+  });
+  return s;
+}
+
+/// First time (s, at `chunk` resolution) the sphere has moved more than `d` since t = 0.
+double onset_time(DemSystem& s, double t_end, double chunk, double d) {
+  while (s.time() < t_end) {
+    s.advance_to(s.time() + chunk);
+    if (s.displacement(0).norm() > d) return s.time();
+  }
+  return -1;
+}
+
+QuiescentSkip skip(double wake) {
+  QuiescentSkip q;
+  q.wake_change = wake;
+  q.rest_speed = 1e-4;
+  q.rest_acceleration = wake / 10;
+  q.check_interval = 50;
+  q.scan_step = 0.01;
+  return q;
+}
+}  // namespace
+
+// The onset of rolling under a slowly rising slope is the event the patches are about. With
+// the skip, the drive reaches the sphere in steps of wake_change |g| (1e-3 rad of tilt), so
+// the onset may come late by the time the tilt takes to turn that much, plus a check interval
+// and the detection chunk; the full run is the reference. The ramp is slow against the
+// sphere's ringing after each step (~0.2 s), as the 4 h tilt of a patch is, so that most of
+// the wait is skipped: the test asserts it.
+TEST(DemShortcuts, QuiescentSkipKeepsTheRollingOnsetAndSkipsTheWait) {
+  const double theta_c = std::atan(floor_params().mu_r * floor_params().beta);
+  const double theta_max = theta_c + 3 * kDeg, ramp = 300.0, chunk = 0.5;
+  const double t_expected = ramp * theta_c / theta_max;
+
+  DemSystem full = tilting_sphere(theta_max, ramp);
+  const double t_full = onset_time(full, ramp + 10, chunk, 2e-3);
+
+  DemSystem fast = tilting_sphere(theta_max, ramp);
+  fast.set_quiescent_skip(skip(1e-3));
+  const double t_fast = onset_time(fast, ramp + 10, chunk, 2e-3);
+
+  // The reference rolls where the statics say (2 mm of roll-out at a = (5/7) g (sin - mu_r
+  // beta cos) ~ 0.02 m/s^2 just past theta_c takes ~1 s; the slope keeps rising).
+  ASSERT_GT(t_full, 0);
+  EXPECT_NEAR(t_full, t_expected, 2.0);
+  // 1e-3 rad of tilt takes 1e-3 ramp / theta_max = 0.44 s; plus 50 steps and a chunk.
+  const double lag = 1e-3 * ramp / theta_max + 50 * fast.dt() + chunk;
+  ASSERT_GT(t_fast, 0);
+  EXPECT_NEAR(t_fast, t_full, lag);
+  // ... while most of the held phase was skipped, not integrated.
+  EXPECT_GT(fast.skipped_time(), 0.5 * t_expected);
+  EXPECT_LT(fast.steps_taken(), full.steps_taken() / 2);
+}
+
+// The skip decides from the state and the step count only: a run saved and resumed mid-way
+// ends bitwise identical to an uninterrupted one, skipped time included.
+TEST(DemShortcuts, QuiescentSkipResumesBitIdentically) {
+  const double theta_max = 30 * kDeg, ramp = 60.0;  // held throughout: mostly skipped
+  DemSystem straight = tilting_sphere(theta_max, ramp);
+  straight.set_quiescent_skip(skip(1e-3));
+  straight.advance_to(40.0);
+
+  DemSystem first = tilting_sphere(theta_max, ramp);
+  first.set_quiescent_skip(skip(1e-3));
+  first.advance_to(17.3);
+  const std::string path = ::testing::TempDir() + "dem_skip_resume.bin";
+  first.save(path);
+  DemSystem resumed = DemSystem::load(path);
+  resumed.set_acceleration([theta_max, ramp](double t) {
+    const double a = theta_max * std::min(1.0, t / ramp);
+    return Vec3(kG * std::sin(a), 0.0, -kG * std::cos(a));
+  });
+  resumed.set_quiescent_skip(skip(1e-3));
+  resumed.advance_to(40.0);
+  std::remove(path.c_str());
+
+  ASSERT_GT(straight.skipped_time(), 10.0);
+  EXPECT_EQ(straight.time(), resumed.time());
+  EXPECT_EQ(straight.steps_taken(), resumed.steps_taken());
+  EXPECT_EQ(straight.skipped_time(), resumed.skipped_time());
+  const Vec3 a = straight.position(0), b = resumed.position(0);
+  EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * 3), 0);
+  const ContactHistory& h = straight.floor_history(0);
+  const ContactHistory& g = resumed.floor_history(0);
+  EXPECT_EQ(std::memcmp(&h, &g, sizeof h), 0);
+}
+
+// A bed at rest under a constant drive is skipped to the end in one jump; one that is still
+// moving is integrated.
+TEST(DemShortcuts, RestIsTestedOnTheState) {
+  DemSystem s = tilting_sphere(10 * kDeg, 1e-9);  // constant tilted field from the start
+  s.set_quiescent_skip(skip(1e-3));
+  s.set_velocity(0, Vec3(0.01, 0, 0));  // moving: must be integrated
+  EXPECT_FALSE(s.at_rest());
+  s.advance_to(2.0);                    // friction stops it and it comes to rest
+  EXPECT_TRUE(s.at_rest());
+  const auto steps = s.steps_taken();
+  s.advance_to(1000.0);
+  EXPECT_EQ(s.time(), 1000.0);
+  EXPECT_LE(s.steps_taken() - steps, 50);  // at most one check interval, then one jump
+}
+
+TEST(DemShortcuts, InconsistentSkipOptionsAreRefused) {
+  DemSystem s = tilting_sphere(10 * kDeg, 1.0);
+  QuiescentSkip q = skip(1e-3);
+  q.rest_acceleration = 1e-3;  // = wake_change: a jump could leave the bed "at rest"
+  try {
+    s.set_quiescent_skip(q);
+    FAIL() << "accepted rest_acceleration = wake_change";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("at most half of wake_change"), std::string::npos) << e.what();
+  }
+  q = skip(1e-3);
+  q.check_interval = 0;
+  EXPECT_THROW(s.set_quiescent_skip(q), std::invalid_argument);
+  q = skip(0);  // off: other fields are not checked
+  q.check_interval = 0;
+  EXPECT_NO_THROW(s.set_quiescent_skip(q));
+}
+
+// Frozen substrate: a settled column with its lower part frozen. Frozen grains never move,
+// still carry the grains above (nothing sinks through them), and their mutual pairs leave
+// the neighbour list; the flags survive a checkpoint.
+TEST(DemShortcuts, FrozenSubstrateHoldsStillAndCarriesTheGrainsAbove) {
+  DemParams p;
+  p.Lx = p.Ly = 1.2;
+  p.expected_speed = 0.5;
+  p.max_overlap_fraction = 0.03;
+  BedSpec spec;
+  spec.count = 150;
+  spec.r_min = 0.05;
+  spec.r_max = 0.08;
+  const auto radii = sample_radii(spec, 3);
+  double H = 0;
+  const auto pos = place_in_column(radii, p.Lx, p.Ly, 0.35, 3, &H);
+  DemSystem s(p, radii, pos, 3000.0);
+  s.set_acceleration([](double) { return Vec3(0, 0, -2.0); });
+  s.advance_to(4.0);  // fallen and mostly settled
+  const std::size_t pairs_before = s.pair_list_size();
+  const std::size_t nf = s.freeze_below(0.15);
+  ASSERT_GT(nf, 20u);
+  ASSERT_LT(nf, s.size() - 20);
+  EXPECT_EQ(s.frozen_count(), nf);
+  EXPECT_LT(s.pair_list_size(), pairs_before);
+  std::vector<Vec3> frozen_at(s.size());
+  for (std::size_t i = 0; i < s.size(); ++i) frozen_at[i] = s.position(i);
+
+  // Shake the free grains with a sideways field; the frozen ones must not move at all.
+  s.set_acceleration([](double t) { return Vec3(0.8 * std::sin(3 * t), 0, -2.0); });
+  s.advance_to(7.0);
+  double lowest_free = 1e9;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.particles().frozen[i]) {
+      EXPECT_EQ(s.position(i), frozen_at[i]) << "frozen grain " << i << " moved";
+      EXPECT_EQ(s.velocity(i).norm(), 0.0);
+    } else {
+      lowest_free = std::min(lowest_free, s.position(i).z() - s.radius(i));
+    }
+  }
+  EXPECT_GT(lowest_free, 0.05);  // supported by the frozen layer, not fallen to the floor
+
+  const std::string path = ::testing::TempDir() + "dem_frozen.bin";
+  s.save(path);
+  DemSystem back = DemSystem::load(path);
+  std::remove(path.c_str());
+  EXPECT_EQ(back.frozen_count(), nf);
+}
