@@ -15,6 +15,7 @@ void DemSystem::set_quiescent_skip(const QuiescentSkip& q) {
   if (!(q.wake_change >= 0)) bad("wake_change must be >= 0 (0 = off)");
   if (q.wake_change > 0) {
     if (!(q.rest_speed > 0)) bad("rest_speed must be > 0 m/s");
+    if (!(q.skip_displacement > 0)) bad("skip_displacement must be > 0 m");
     if (!(q.rest_acceleration > 0) || !(q.rest_acceleration <= 0.5 * q.wake_change))
       bad("rest_acceleration (" + std::to_string(q.rest_acceleration) +
           " of |g|) must be > 0 and at most half of wake_change (" + std::to_string(q.wake_change) +
@@ -48,12 +49,13 @@ std::size_t DemSystem::frozen_count() const {
   return c;
 }
 
-bool DemSystem::at_rest() const {
+DemSystem::RestState DemSystem::rest_state() const {
   const long n = static_cast<long>(size());
   const double gx = g_last_.x(), gy = g_last_.y(), gz = g_last_.z();
-  const double g2 = gx * gx + gy * gy + gz * gz;
-  double v2 = 0, a2 = 0;
-#pragma omp parallel for schedule(static) num_threads(threads()) reduction(max : v2, a2)
+  const double g = std::sqrt(gx * gx + gy * gy + gz * gz);
+  std::vector<double> a2(static_cast<std::size_t>(n), -1.0);  // -1: frozen or lofted
+  double v2 = 0;
+#pragma omp parallel for schedule(static) num_threads(threads()) reduction(max : v2)
   for (long k = 0; k < n; ++k) {
     if (p_.lofted[k] || p_.frozen[k]) continue;
     const double R = p_.radius[k], im = 1.0 / p_.mass[k];
@@ -61,10 +63,24 @@ bool DemSystem::at_rest() const {
     const double vr = R * R * (p_.wx[k] * p_.wx[k] + p_.wy[k] * p_.wy[k] + p_.wz[k] * p_.wz[k]);
     const double ax = p_.fx[k] * im + gx, ay = p_.fy[k] * im + gy, az = p_.fz[k] * im + gz;
     v2 = std::max(v2, std::max(vt, vr));
-    a2 = std::max(a2, ax * ax + ay * ay + az * az);
+    a2[static_cast<std::size_t>(k)] = ax * ax + ay * ay + az * az;
   }
-  const double vs = quiet_.rest_speed, as = quiet_.rest_acceleration;
-  return v2 < vs * vs && a2 < as * as * g2;
+  a2.erase(std::remove(a2.begin(), a2.end(), -1.0), a2.end());
+  RestState r;
+  r.max_speed = std::sqrt(v2);
+  if (!a2.empty() && g > 0) {
+    auto mid = a2.begin() + static_cast<long>(a2.size() / 2);
+    std::nth_element(a2.begin(), mid, a2.end());  // a pure function of the values
+    r.median_imbalance = std::sqrt(*mid) / g;
+  } else if (!a2.empty()) {
+    r.median_imbalance = 1e300;  // no drive: "at rest" has no scale
+  }
+  return r;
+}
+
+bool DemSystem::at_rest() const {
+  const RestState r = rest_state();
+  return r.max_speed < quiet_.rest_speed && r.median_imbalance < quiet_.rest_acceleration;
 }
 
 double DemSystem::wake_time(double t_end) const {
@@ -80,14 +96,18 @@ void DemSystem::advance_to(double t) {
   while (t_ < t - eps) {
     // The rest test runs on the step grid (nstep_), never on wall-clock or call boundaries,
     // so a resumed run makes the same decisions as an uninterrupted one.
-    if (quiet_.wake_change > 0 && nstep_ % quiet_.check_interval == 0 && at_rest()) {
-      const double t_wake = wake_time(t);
-      if (t_wake > t_ + c_.dt) {
-        skipped_time_ += t_wake - t_;
-        t_ = t_wake;
-        g_last_ = accel_(t_);  // the kick of the next step sees the changed drive
-        if (t_ >= t - eps) break;
-        // Fall through to a step: the bed must answer the changed drive before the next test.
+    if (quiet_.wake_change > 0 && nstep_ % quiet_.check_interval == 0) {
+      const RestState r = rest_state();
+      if (r.max_speed < quiet_.rest_speed && r.median_imbalance < quiet_.rest_acceleration) {
+        const double t_limit = r.max_speed > 0 ? std::min(t, t_ + quiet_.skip_displacement / r.max_speed) : t;
+        const double t_wake = wake_time(t_limit);
+        if (t_wake > t_ + c_.dt) {
+          skipped_time_ += t_wake - t_;
+          t_ = t_wake;
+          g_last_ = accel_(t_);  // the kick of the next step sees the changed drive
+          if (t_ >= t - eps) break;
+          // Fall through to a step: the next test comes check_interval steps later.
+        }
       }
     }
     step_once();

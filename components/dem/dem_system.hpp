@@ -33,20 +33,26 @@ class DemFileError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// Shortcut "quiescent skip": while the whole bed is at rest and the drive g(t) has changed by
-/// less than `wake_change` |g| since, nothing would happen but elastic adjustments far below
-/// the grain scale, so advance_to() jumps the clock to the time the change first exceeds it
-/// (or to the target time) instead of integrating. The bed then answers the accumulated change
-/// as a step, integrates until it is at rest again, and jumps again. "At rest" is a property
-/// of the state alone (every non-frozen grain slower than `rest_speed`, translation and R|w|,
-/// and every net acceleration |F/m + g| below `rest_acceleration` |g|), tested every
-/// `check_interval` steps; since rest_acceleration <= wake_change / 2, a jump always leaves an
-/// imbalance that the next test sees. Memoryless, so checkpoints need nothing extra and a
-/// resumed run stays bitwise identical. Its error is measured (docs/accuracy-vs-speed.md).
+/// Shortcut "quiescent skip": while the bed is at rest and the drive g(t) has changed by less
+/// than `wake_change` |g| since, nothing happens but elastic adjustments far below the grain
+/// scale, so advance_to() jumps the clock to the time the change first exceeds it (or to the
+/// target time) instead of integrating. The bed then answers the accumulated change as a step,
+/// integrates at least `check_interval` steps, and may jump again. "At rest" is a property of
+/// the state alone, tested every `check_interval` steps (on the step count, so a resumed run
+/// decides the same): every non-frozen grain slower than `rest_speed` (translation and R|w|),
+/// and the median net acceleration |F/m + g| below `rest_acceleration` |g|. The median, not the
+/// maximum: a few rattlers in a bed ring for minutes at ~1e-2 |g| (weakly damped rocking in
+/// their pockets) and would block the skip for ever; the bulk's balance is what a jump
+/// disturbs (it shifts every grain's imbalance by the change, so rest_acceleration <=
+/// wake_change / 2 guarantees the next test sees it). What the grains still moving below
+/// rest_speed would have travelled during a jump is bounded: a jump is at most
+/// `skip_displacement` / (fastest grain's speed) long. Its error is measured
+/// (docs/accuracy-vs-speed.md).
 struct QuiescentSkip {
   double wake_change = 0.0;        ///< fraction of |g|; 0 = off
-  double rest_speed = 1e-7;        ///< m/s
-  double rest_acceleration = 1e-4; ///< fraction of |g|; at most wake_change / 2
+  double rest_speed = 1e-5;        ///< m/s
+  double rest_acceleration = 1e-4; ///< fraction of |g| (median over grains); <= wake_change / 2
+  double skip_displacement = 1e-4; ///< m, most a grain may miss travelling during one jump
   long check_interval = 100;       ///< steps between rest tests, >= 1
   double scan_step = 1.0;          ///< s, resolution of the search for the wake time
 };
@@ -120,6 +126,12 @@ class DemSystem {
   std::size_t frozen_count() const;
   /// Simulated time skipped by the quiescent-skip shortcut since construction, s.
   double skipped_time() const { return skipped_time_; }
+  /// How far the bed is from rest (QuiescentSkip): the fastest grain and the median imbalance.
+  struct RestState {
+    double max_speed = 0;         ///< m/s, translation or R|w|, non-frozen grains
+    double median_imbalance = 0;  ///< |F/m + g| / |g|, median over non-frozen grains
+  };
+  RestState rest_state() const;
   /// True when the bed is at rest in the sense of QuiescentSkip (whatever its wake_change).
   bool at_rest() const;
   std::int64_t rebuild_count() const { return nrebuild_; }

@@ -65,6 +65,12 @@ void DemPatch::finalize() {
     log(name() + ": facet " + std::to_string(facet_) + " (largest slope rise below 35 deg)");
   } else {
     facet_ = static_cast<std::size_t>(f);
+    // As in facets.csv: the initial slope and the signed extreme of the change.
+    spec.initial_slope_deg = slope_of(tape.sample(facet_, 0));
+    for (std::size_t k = 1; k < tape.sample_count(); ++k) {
+      const double c = slope_of(tape.sample(facet_, k)) - spec.initial_slope_deg;
+      if (std::fabs(c) > std::fabs(spec.max_slope_change_deg)) spec.max_slope_change_deg = c;
+    }
   }
   spec.facet = facet_;
   spec.out_dir = ctx_.out_dir;

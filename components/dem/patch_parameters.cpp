@@ -42,10 +42,12 @@ void declare_patch_parameters(ParameterSet& p) {
          "Shortcut: while the bed is at rest, skip simulated time until the drive has changed by this fraction of "
          "|g| (0: off; 1e-3 is about 0.06 deg of tilt).")
       .range(0, 0.1);
-  p.real("rest_speed", "m/s", "1e-7 m/s", "Quiescent skip: at rest needs every grain slower than this "
+  p.real("rest_speed", "m/s", "1e-5 m/s", "Quiescent skip: at rest needs every grain slower than this "
          "(translation and R|w|).").above(0);
-  p.real("rest_acceleration", "1", "1e-4", "Quiescent skip: at rest also needs every net acceleration "
+  p.real("rest_acceleration", "1", "1e-4", "Quiescent skip: at rest also needs the median net acceleration "
          "|F/m + g| below this fraction of |g| (at most half of quiescent_skip).").above(0);
+  p.real("skip_displacement", "m", "1e-4 m", "Quiescent skip: a jump is at most this over the fastest grain's "
+         "speed long (bounds the travel a jump can miss).").above(0);
   p.real("freeze_depth", "m", "0 m", "Shortcut: freeze the grains whose centre lies deeper than this below the bed "
          "surface when the tilt starts (0: off).").at_least(0);
   p.path("cache_dir", "", "Folder of cached beds and tilted beds (default: DIR/bed_cache).").optional_value();
@@ -89,6 +91,7 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
   P.quiescent.wake_change = p.real("quiescent_skip");
   P.quiescent.rest_speed = p.real("rest_speed");
   P.quiescent.rest_acceleration = p.real("rest_acceleration");
+  P.quiescent.skip_displacement = p.real("skip_displacement");
   if (P.quiescent.wake_change > 0 && P.quiescent.rest_acceleration > 0.5 * P.quiescent.wake_change)
     p.fail("rest_acceleration", "rest_acceleration must be at most half of quiescent_skip (" +
                                     std::to_string(P.quiescent.wake_change) + ") when the skip is on");

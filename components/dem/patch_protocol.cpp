@@ -37,7 +37,8 @@ Vec3 tilted(const Vec3& a0, double fraction) {
 // The shortcuts change the result: they are part of every cache and checkpoint key.
 void add_shortcuts(Digest& d, const PatchProtocol& P) {
   const QuiescentSkip& q = P.quiescent;
-  for (double v : {q.wake_change, q.rest_speed, q.rest_acceleration, q.scan_step, P.freeze_depth}) d.add_value(v);
+  for (double v : {q.wake_change, q.rest_speed, q.rest_acceleration, q.skip_displacement, q.scan_step, P.freeze_depth})
+    d.add_value(v);
   d.add_value(static_cast<std::uint64_t>(q.check_interval));
 }
 

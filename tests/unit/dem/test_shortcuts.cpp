@@ -125,8 +125,8 @@ TEST(DemShortcuts, QuiescentSkipResumesBitIdentically) {
   EXPECT_EQ(std::memcmp(&h, &g, sizeof h), 0);
 }
 
-// A bed at rest under a constant drive is skipped to the end in one jump; one that is still
-// moving is integrated.
+// A bed at rest under a constant drive is skipped to the end in a few jumps (each at most
+// skip_displacement / its residual speed long); one that is still moving is integrated.
 TEST(DemShortcuts, RestIsTestedOnTheState) {
   DemSystem s = tilting_sphere(10 * kDeg, 1e-9);  // constant tilted field from the start
   s.set_quiescent_skip(skip(1e-3));
@@ -137,7 +137,10 @@ TEST(DemShortcuts, RestIsTestedOnTheState) {
   const auto steps = s.steps_taken();
   s.advance_to(1000.0);
   EXPECT_EQ(s.time(), 1000.0);
-  EXPECT_LE(s.steps_taken() - steps, 50);  // at most one check interval, then one jump
+  // Integrating would take 998 s / dt = 1.3e6 steps; the residual ringing (~1e-6 m/s) allows
+  // jumps of ~100 s, each followed by a 50-step check interval.
+  EXPECT_LT(s.steps_taken() - steps, 0.01 * 998.0 / s.dt());
+  EXPECT_GT(s.skipped_time(), 990.0);
 }
 
 TEST(DemShortcuts, InconsistentSkipOptionsAreRefused) {
