@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include <omp.h>
 #if defined(__SSE2__)
@@ -52,6 +52,8 @@ Active collect(const Particles& p, double softening_fraction) {
       p.lofted.size() != n)
     bad("particle arrays have different sizes (x has " + std::to_string(n) + ")");
   Active a;
+  for (auto* v : {&a.x, &a.y, &a.z, &a.m, &a.soft}) v->reserve(n);
+  a.index.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     if (p.lofted[k]) continue;
     if (!std::isfinite(p.x[k]) || !std::isfinite(p.y[k]) || !std::isfinite(p.z[k]) ||
@@ -75,23 +77,22 @@ Active collect(const Particles& p, double softening_fraction) {
 
 void slab(const Active& a, double Lx, double Ly, double G, std::vector<double>& az) {
   const std::size_t na = a.index.size();
-  std::vector<std::size_t> order(na);
-  std::iota(order.begin(), order.end(), std::size_t{0});
-  // Total order (height, then index): the walk below is a pure function of the state.
-  std::sort(order.begin(), order.end(), [&](std::size_t u, std::size_t v) {
-    return a.z[u] < a.z[v] || (a.z[u] == a.z[v] && u < v);
-  });
+  // (height, index) pairs sorted lexicographically: a total order, so the walk below is a
+  // pure function of the state; contiguous keys sort about twice as fast as indirect ones.
+  std::vector<std::pair<double, std::size_t>> order(na);
+  for (std::size_t k = 0; k < na; ++k) order[k] = {a.z[k], k};
+  std::sort(order.begin(), order.end());
   // g = 2 pi G (sigma_total - sigma_below + sigma_above) = 2 pi G (2 sigma_above + sigma_same)
   // (see the header); sigma_same holds the particle itself and any others at its height.
   const double scale = 2.0 * constants::pi * G / (Lx * Ly);
   double above = 0;  // kg, mass strictly higher than the current group
   for (std::size_t end = na; end > 0;) {
     std::size_t begin = end - 1;
-    while (begin > 0 && a.z[order[begin - 1]] == a.z[order[end - 1]]) --begin;
+    while (begin > 0 && order[begin - 1].first == order[end - 1].first) --begin;
     double same = 0;  // [begin, end): the particles at one height
-    for (std::size_t k = begin; k < end; ++k) same += a.m[order[k]];
+    for (std::size_t k = begin; k < end; ++k) same += a.m[order[k].second];
     const double g = scale * (2.0 * above + same);
-    for (std::size_t k = begin; k < end; ++k) az[a.index[order[k]]] = g;
+    for (std::size_t k = begin; k < end; ++k) az[a.index[order[k].second]] = g;
     above += same;
     end = begin;
   }
