@@ -254,10 +254,17 @@ void self_gravity_acceleration(const Particles& p, double Lx, double Ly,
     m << "box Lx = " << Lx << ", Ly = " << Ly << " m is invalid: both must be finite and > 0";
     bad(m.str());
   }
-  if (!(o.G > 0) || !std::isfinite(o.G)) bad("G = " + std::to_string(o.G) + " must be > 0");
-  if (!(o.softening_fraction > 0) || !std::isfinite(o.softening_fraction))
-    bad("softening_fraction = " + std::to_string(o.softening_fraction) +
-        " must be finite and > 0");
+  if (!(o.G > 0) || !std::isfinite(o.G)) {
+    std::ostringstream m;
+    m << "G = " << o.G << " is invalid: must be finite and > 0 (m^3 kg^-1 s^-2)";
+    bad(m.str());
+  }
+  if (!(o.softening_fraction > 0) || !std::isfinite(o.softening_fraction)) {
+    std::ostringstream m;
+    m << "softening_fraction = " << o.softening_fraction
+      << " is invalid: must be finite and > 0 (1 = the sum of the radii)";
+    bad(m.str());
+  }
   const std::size_t n = p.size();
   ax.assign(n, 0.0);
   ay.assign(n, 0.0);

@@ -374,7 +374,13 @@ TEST(SelfGravity, RejectsBadInput) {
   SelfGravityOptions soft = mode(SelfGravityMode::direct);
   soft.softening_fraction = 0;
   EXPECT_EQ(message(p, 1.0, soft),
-            "self_gravity_acceleration: softening_fraction = 0.000000 must be finite and > 0");
+            "self_gravity_acceleration: softening_fraction = 0 is invalid: must be finite and "
+            "> 0 (1 = the sum of the radii)");
+  SelfGravityOptions g = slab;
+  g.G = -1;
+  EXPECT_EQ(message(p, 1.0, g),
+            "self_gravity_acceleration: G = -1 is invalid: must be finite and > 0 "
+            "(m^3 kg^-1 s^-2)");
   Particles nan = p;
   nan.z[3] = std::nan("");
   EXPECT_EQ(message(nan, 1.0, slab),
