@@ -1,5 +1,6 @@
 // Shortcuts that skip work the physics does not need (DESIGN.md "Accuracy against speed"):
-// the quiescent skip of advance_to() and the frozen substrate. Each is off by default and has
+// the quiescent skip of advance_to() and the frozen substrate; and the optional self-gravity
+// field, which rides on the same per-grain hooks. Each is off by default and has
 // its error measured against the full computation (docs/accuracy-vs-speed.md).
 #include <omp.h>
 
@@ -61,7 +62,12 @@ DemSystem::RestState DemSystem::rest_state() const {
     const double R = p_.radius[k], im = 1.0 / p_.mass[k];
     const double vt = p_.vx[k] * p_.vx[k] + p_.vy[k] * p_.vy[k] + p_.vz[k] * p_.vz[k];
     const double vr = R * R * (p_.wx[k] * p_.wx[k] + p_.wy[k] * p_.wy[k] + p_.wz[k] * p_.wz[k]);
-    const double ax = p_.fx[k] * im + gx, ay = p_.fy[k] * im + gy, az = p_.fz[k] * im + gz;
+    double ax = p_.fx[k] * im + gx, ay = p_.fy[k] * im + gy, az = p_.fz[k] * im + gz;
+    if (!sgx_.empty()) {
+      ax += sgx_[k];
+      ay += sgy_[k];
+      az += sgz_[k];
+    }
     v2 = std::max(v2, std::max(vt, vr));
     a2[static_cast<std::size_t>(k)] = ax * ax + ay * ay + az * az;
   }
@@ -81,6 +87,26 @@ DemSystem::RestState DemSystem::rest_state() const {
 bool DemSystem::at_rest() const {
   const RestState r = rest_state();
   return r.max_speed < quiet_.rest_speed && r.median_imbalance < quiet_.rest_acceleration;
+}
+
+void DemSystem::set_self_gravity(const SelfGravityOptions& options) {
+  self_gravity_ = options;
+  if (options.mode == SelfGravityMode::none) {
+    sgx_.clear(); sgy_.clear(); sgz_.clear();
+    return;
+  }
+  update_self_gravity();
+}
+
+void DemSystem::update_self_gravity() {
+  // From the rebuild positions, not the current ones: they are in every checkpoint.
+  Particles at = p_;
+  at.x = xref_; at.y = yref_; at.z = zref_;
+  self_gravity_acceleration(at, params_.Lx, params_.Ly, self_gravity_, sgx_, sgy_, sgz_, threads());
+}
+
+Vec3 DemSystem::self_gravity(std::size_t i) const {
+  return sgx_.empty() ? Vec3::Zero() : Vec3(sgx_[i], sgy_[i], sgz_[i]);
 }
 
 double DemSystem::wake_time(double t_end) const {

@@ -173,6 +173,7 @@ void DemSystem::rebuild() {
   pairs_ = std::move(fresh);
   xref_ = p_.x; yref_ = p_.y; zref_ = p_.z;
   ++nrebuild_;
+  if (!sgx_.empty()) update_self_gravity();
 }
 
 void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
@@ -195,6 +196,10 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
   const double hdt = 0.5 * spring_dt;
   const double kgx = kick ? kick_g->x() : 0.0, kgy = kick ? kick_g->y() : 0.0,
                kgz = kick ? kick_g->z() : 0.0;
+  const bool sg = !sgx_.empty();
+  const double* sgx = sg ? sgx_.data() : nullptr;
+  const double* sgy = sg ? sgy_.data() : nullptr;
+  const double* sgz = sg ? sgz_.data() : nullptr;
   double maxov = 0;
 #pragma omp parallel num_threads(threads())
   {
@@ -289,9 +294,9 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
         p_.tz[k] = T[2];
         if (kick) {  // second half kick of the step, fused here to save a pass and a barrier
           const double hm = hdt / m[k], hI = hdt / p_.inertia[k];
-          p_.vx[k] += hm * F[0] + hdt * kgx;
-          p_.vy[k] += hm * F[1] + hdt * kgy;
-          p_.vz[k] += hm * F[2] + hdt * kgz;
+          p_.vx[k] += hm * F[0] + hdt * (sg ? kgx + sgx[k] : kgx);
+          p_.vy[k] += hm * F[1] + hdt * (sg ? kgy + sgy[k] : kgy);
+          p_.vz[k] += hm * F[2] + hdt * (sg ? kgz + sgz[k] : kgz);
           p_.wx[k] += hI * T[0];
           p_.wy[k] += hI * T[1];
           p_.wz[k] += hI * T[2];
@@ -313,7 +318,8 @@ void DemSystem::step_once() {
   const double skin2 = 0.25 * params_.skin * params_.skin;
   const double ceiling = params_.ceiling;
   std::vector<double>& mom = scratch_;
-  mom.assign(3 * static_cast<std::size_t>(nb), 0.0);
+  mom.assign(4 * static_cast<std::size_t>(nb), 0.0);
+  const bool sg = !sgx_.empty();
   double maxd2 = 0;
   long newly_lofted = 0;
   Particles& p = p_;
@@ -322,11 +328,17 @@ void DemSystem::step_once() {
     reduction(+ : newly_lofted)
   for (long b = 0; b < nb; ++b) {
     double P[3] = {0, 0, 0};
+    double Wsg = 0;  // sum m v_half . g_self: the self-gravity's work rate
     const long kend = std::min(n, (b + 1) * kBlock);
     for (long k = b * kBlock; k < kend; ++k) {
       if (p.lofted[k] || p.frozen[k]) continue;
       const double im = 1.0 / p.mass[k], iI = 1.0 / p.inertia[k];
-      const double ax = p.fx[k] * im + g0x, ay = p.fy[k] * im + g0y, az = p.fz[k] * im + g0z;
+      double ax = p.fx[k] * im + g0x, ay = p.fy[k] * im + g0y, az = p.fz[k] * im + g0z;
+      if (sg) {
+        ax += sgx_[k];
+        ay += sgy_[k];
+        az += sgz_[k];
+      }
       const double bx = p.tx[k] * iI, by = p.ty[k] * iI, bz = p.tz[k] * iI;
       p.vx[k] += hdt * ax; p.vy[k] += hdt * ay; p.vz[k] += hdt * az;
       p.wx[k] += hdt * bx; p.wy[k] += hdt * by; p.wz[k] += hdt * bz;
@@ -334,6 +346,7 @@ void DemSystem::step_once() {
       pvx_[k] = p.vx[k] + hdt * ax; pvy_[k] = p.vy[k] + hdt * ay; pvz_[k] = p.vz[k] + hdt * az;
       pwx_[k] = p.wx[k] + hdt * bx; pwy_[k] = p.wy[k] + hdt * by; pwz_[k] = p.wz[k] + hdt * bz;
       P[0] += p.mass[k] * p.vx[k]; P[1] += p.mass[k] * p.vy[k]; P[2] += p.mass[k] * p.vz[k];
+      if (sg) Wsg += p.mass[k] * (p.vx[k] * sgx_[k] + p.vy[k] * sgy_[k] + p.vz[k] * sgz_[k]);
       const double ddx = p.x[k] - xref_[k], ddy = p.y[k] - yref_[k], ddz = p.z[k] - zref_[k];
       maxd2 = std::max(maxd2, ddx * ddx + ddy * ddy + ddz * ddz);
       if (p.z[k] > ceiling) {
@@ -344,7 +357,7 @@ void DemSystem::step_once() {
         ++newly_lofted;
       }
     }
-    mom[3 * b] = P[0]; mom[3 * b + 1] = P[1]; mom[3 * b + 2] = P[2];
+    mom[4 * b] = P[0]; mom[4 * b + 1] = P[1]; mom[4 * b + 2] = P[2]; mom[4 * b + 3] = Wsg;
   }
   if (!(maxd2 < 1e300))  // NaN or Inf positions
     throw DemStabilityError("DEM state became non-finite at t = " + std::to_string(t_) +
@@ -357,9 +370,15 @@ void DemSystem::step_once() {
   const Vec3 g = accel_(t_);
   compute_forces(dt, &g);
   // Work of the external field over the step: (mean g) . (sum m v_half) dt.
+  // The self-gravity is held fixed over the step (it changes only at rebuilds), so its work
+  // is sum m v_half . g_self dt, from the same half-step velocities.
   Vec3 P = Vec3::Zero();
-  for (long b = 0; b < nb; ++b) P += Vec3(mom[3 * b], mom[3 * b + 1], mom[3 * b + 2]);
-  const double dW = 0.5 * (g + g_last_).dot(P) * dt;
+  double Wsg = 0;
+  for (long b = 0; b < nb; ++b) {
+    P += Vec3(mom[4 * b], mom[4 * b + 1], mom[4 * b + 2]);
+    Wsg += mom[4 * b + 3];
+  }
+  const double dW = 0.5 * (g + g_last_).dot(P) * dt + Wsg * dt;
   work_ += dW;
   work_abs_ += std::fabs(dW);
   g_last_ = g;

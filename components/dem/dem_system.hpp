@@ -17,6 +17,7 @@
 #include "components/dem/dem_params.hpp"
 #include "components/dem/neighbor_list.hpp"
 #include "components/dem/particles.hpp"
+#include "components/dem/self_gravity.hpp"
 #include "framework/math.hpp"
 
 namespace tidesurf::dem {
@@ -90,6 +91,14 @@ class DemSystem {
   /// grains stay where they are with zero velocity, act as fixed obstacles, and their mutual
   /// pairs leave the neighbour list. Irreversible; stored in checkpoints. Returns the count.
   std::size_t freeze_below(double z);
+  /// Optional patch self-gravity (self_gravity.hpp): a per-grain extra acceleration added to
+  /// g(t), evaluated now and at every neighbour-list rebuild from the positions of that rebuild
+  /// (the field changes only as grains rearrange, and the rebuild positions are in the
+  /// checkpoint, so a resumed run recomputes exactly the same field). Not stored in files: set
+  /// it again after load(). Mode none (the default) removes it.
+  void set_self_gravity(const SelfGravityOptions& options);
+  /// The extra acceleration of grain i (m/s^2), zero without self-gravity.
+  Vec3 self_gravity(std::size_t i) const;
 
   // ---- state ----
   std::size_t size() const { return p_.size(); }
@@ -188,6 +197,10 @@ class DemSystem {
   double work_abs_ = 0;    // sum of |work increments|, the energy scale of the check
   int threads_ = 0;
   QuiescentSkip quiet_;
+  SelfGravityOptions self_gravity_;
+  std::vector<double> sgx_, sgy_, sgz_;  // extra acceleration per grain (empty: none)
+  /// Recomputes sgx_.. from the positions of the last rebuild (xref_..).
+  void update_self_gravity();
   double skipped_time_ = 0;
   std::vector<double> scratch_;  // per-block momentum partial sums of a step
 };

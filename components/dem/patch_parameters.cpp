@@ -50,6 +50,9 @@ void declare_patch_parameters(ParameterSet& p) {
          "speed long (bounds the travel a jump can miss).").above(0);
   p.real("freeze_depth", "m", "0 m", "Shortcut: freeze the grains whose centre lies deeper than this below the bed "
          "surface when the tilt starts (0: off).").at_least(0);
+  p.choice("self_gravity", {"none", "slab", "direct"}, "none",
+           "Patch self-gravity beyond the tape's (which holds the layer's mean pull at the surface): slab = "
+           "4 pi G sigma_above upward, direct = pairwise sum + far field (O(N^2), at each neighbour rebuild).");
   p.path("cache_dir", "", "Folder of cached beds and tilted beds (default: DIR/bed_cache).").optional_value();
   p.integer("threads", "0", "Threads of one patch (0: all; results do not depend on it).").at_least(0);
 }
@@ -96,6 +99,7 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
     p.fail("rest_acceleration", "rest_acceleration must be at most half of quiescent_skip (" +
                                     std::to_string(P.quiescent.wake_change) + ") when the skip is on");
   P.freeze_depth = p.real("freeze_depth");
+  P.self_gravity.mode = dem::parse_self_gravity_mode(p.string("self_gravity"));
   try {
     dem::validate(P.params);
   } catch (const std::invalid_argument& e) {

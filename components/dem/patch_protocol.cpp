@@ -40,6 +40,7 @@ void add_shortcuts(Digest& d, const PatchProtocol& P) {
   for (double v : {q.wake_change, q.rest_speed, q.rest_acceleration, q.skip_displacement, q.scan_step, P.freeze_depth})
     d.add_value(v);
   d.add_value(static_cast<std::uint64_t>(q.check_interval));
+  d.add(to_string(P.self_gravity.mode));
 }
 
 }  // namespace
@@ -147,7 +148,8 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     tkey.add(bkey);
     tkey.add_value(P.tilt_time);
     tkey.add_value(P.settle_time);
-    if (P.quiescent.wake_change > 0 || P.freeze_depth > 0) add_shortcuts(tkey, P);  // old keys stay valid
+    if (P.quiescent.wake_change > 0 || P.freeze_depth > 0 || P.self_gravity.mode != SelfGravityMode::none)
+      add_shortcuts(tkey, P);  // old keys stay valid
     Vec3 key_a0 = a0;
     if (P.tilt_reuse_deg > 0) {
       double slope = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * 180 / M_PI;
@@ -169,6 +171,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     run.bed_kinetic_energy = s.kinetic_energy();
     if (P.threads > 0) s.set_threads(P.threads);
     s.set_quiescent_skip(P.quiescent);
+    s.set_self_gravity(P.self_gravity);
     if (P.freeze_depth > 0) {
       const std::size_t nf = s.freeze_below(run.bed.depth - P.freeze_depth);
       say("frozen substrate: " + std::to_string(nf) + " of " + std::to_string(s.size()) +
@@ -189,6 +192,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   }();
   if (P.threads > 0) sys.set_threads(P.threads);
   sys.set_quiescent_skip(P.quiescent);
+  sys.set_self_gravity(P.self_gravity);
   if (run.rows.empty()) {
     // Fresh encounter: the clock is the tape's, displacements count from here.
     sys.reset_clock(t0);

@@ -34,6 +34,8 @@ struct PatchProtocol {
   /// Shortcut: freeze the grains whose centre lies deeper than this below the bed surface
   /// (m, from the bed's depth) at the start of the tilt (0: off).
   double freeze_depth = 0.0;
+  /// Optional patch self-gravity (none, slab, direct; self_gravity.hpp).
+  SelfGravityOptions self_gravity;
   int threads = 0;
 };
 
