@@ -5,7 +5,9 @@
 #
 #   bench/shortcuts/run.sh [OUT_DIR=out/shortcuts] [VARIANT ...]
 #
-# Env: SLOPES (default "36 38 40.5"), RISE (default 1.5). Two runs at a time, one thread each.
+# Env: SLOPES (default "36 38 40.5"), RISE (default 1.5), SEEDS (bed realisations, default 1;
+# the spread between seeds of the full computation is the scale a shortcut's error is judged
+# against). Two runs at a time, one thread each.
 # Rows go to OUT_DIR/synthetic.csv; finished (case, variant) rows are kept (delete to rerun).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -15,24 +17,27 @@ variants=("$@")
 [ ${#variants[@]} -gt 0 ] || variants=(full skip skip_coarse freeze tilt_reuse)
 slopes=(${SLOPES:-36 38 40.5})
 rise="${RISE:-1.5}"
+seeds=(${SEEDS:-1})
 mkdir -p "$out" "$here/build"
 tool="$here/build/shortcut_error"
 ( cd "$here" && g++ -O3 -DNDEBUG -std=c++17 -fopenmp -I. -I/usr/include/eigen3 bench/shortcuts/shortcut_error.cpp \
-    components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,patch_protocol}.cpp \
+    components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,patch_protocol,self_gravity}.cpp \
     framework/digest.cpp -lz -o "$tool" )
 csv="$out/synthetic.csv"
-[ -f "$csv" ] || echo "case,variant,initial_slope_deg,slope_rise_deg,moved,max_displacement_m,steps,skipped_s,frozen,wall_s" > "$csv"
+[ -f "$csv" ] || echo "case,variant,seed,initial_slope_deg,slope_rise_deg,moved,max_displacement_m,steps,skipped_s,frozen,wall_s" > "$csv"
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
-# The shared bed first (one build, then every run loads it).
-"$tool" full 0 0 "$out/bed_cache" "$out/work" > /dev/null 2>&1 || true
+# The shared beds first (one build each, then every run loads them).
+for seed in "${seeds[@]}"; do SEED=$seed "$tool" bed 0 0 "$out/bed_cache" "$out/work" > /dev/null; done
 running=0
-for v in "${variants[@]}"; do
-  for s in "${slopes[@]}"; do
-    if grep -q "^${v}_${s}_${rise}," "$csv"; then continue; fi
-    ( "$tool" "$v" "$s" "$rise" "$out/bed_cache" "$out/work" >> "$csv" 2> "$out/${v}_${s}.log" ||
-        echo "$v $s failed: see $out/${v}_${s}.log" >&2 ) &
-    running=$((running + 1))
-    if [ "$running" -ge 2 ]; then wait -n || true; running=$((running - 1)); fi
+for seed in "${seeds[@]}"; do
+  for v in "${variants[@]}"; do
+    for s in "${slopes[@]}"; do
+      if grep -q "^${v}_${s}_${rise}_seed${seed}," "$csv"; then continue; fi
+      ( SEED=$seed "$tool" "$v" "$s" "$rise" "$out/bed_cache" "$out/work" >> "$csv" 2> "$out/${v}_${s}_${seed}.log" ||
+          echo "$v $s seed $seed failed: see $out/${v}_${s}_${seed}.log" >&2 ) &
+      running=$((running + 1))
+      if [ "$running" -ge 2 ]; then wait -n || true; running=$((running - 1)); fi
+    done
   done
 done
 wait

@@ -42,6 +42,8 @@ void declare_patch_parameters(ParameterSet& p) {
          "Shortcut: while the bed is at rest, skip simulated time until the drive has changed by this fraction of "
          "|g| (0: off; 1e-3 is about 0.06 deg of tilt).")
       .range(0, 0.1);
+  p.boolean("quiescent_all_stages", "false", "Quiescent skip also in the tilt and settle (faster, but a bed tilted "
+            "in jumps ends in a different state; by default they run in full and are shared via tilt_reuse).");
   p.real("rest_speed", "m/s", "1e-5 m/s", "Quiescent skip: at rest needs every grain slower than this "
          "(translation and R|w|).").above(0);
   p.real("rest_acceleration", "1", "1e-4", "Quiescent skip: at rest also needs the median net acceleration "
@@ -95,6 +97,7 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
   P.quiescent.rest_speed = p.real("rest_speed");
   P.quiescent.rest_acceleration = p.real("rest_acceleration");
   P.quiescent.skip_displacement = p.real("skip_displacement");
+  P.quiescent_all_stages = p.boolean("quiescent_all_stages");
   if (P.quiescent.wake_change > 0 && P.quiescent.rest_acceleration > 0.5 * P.quiescent.wake_change)
     p.fail("rest_acceleration", "rest_acceleration must be at most half of quiescent_skip (" +
                                     std::to_string(P.quiescent.wake_change) + ") when the skip is on");

@@ -41,6 +41,13 @@ void add_shortcuts(Digest& d, const PatchProtocol& P) {
     d.add_value(v);
   d.add_value(static_cast<std::uint64_t>(q.check_interval));
   d.add(to_string(P.self_gravity.mode));
+  d.add_value(static_cast<std::uint64_t>(P.quiescent_all_stages));
+}
+
+// What changes a tilted and settled bed besides the bed and the initial drive.
+bool shapes_the_tilt(const PatchProtocol& P) {
+  return (P.quiescent_all_stages && P.quiescent.wake_change > 0) || P.freeze_depth > 0 ||
+         P.self_gravity.mode != SelfGravityMode::none;
 }
 
 }  // namespace
@@ -148,8 +155,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     tkey.add(bkey);
     tkey.add_value(P.tilt_time);
     tkey.add_value(P.settle_time);
-    if (P.quiescent.wake_change > 0 || P.freeze_depth > 0 || P.self_gravity.mode != SelfGravityMode::none)
-      add_shortcuts(tkey, P);  // old keys stay valid
+    if (shapes_the_tilt(P)) add_shortcuts(tkey, P);  // keys without shortcuts stay as they were
     Vec3 key_a0 = a0;
     if (P.tilt_reuse_deg > 0) {
       double slope = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * 180 / M_PI;
@@ -170,7 +176,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     if (run.bed.depth == 0) run.bed = measure_bed(s);  // loaded from the cache: measure it again
     run.bed_kinetic_energy = s.kinetic_energy();
     if (P.threads > 0) s.set_threads(P.threads);
-    s.set_quiescent_skip(P.quiescent);
+    if (P.quiescent_all_stages) s.set_quiescent_skip(P.quiescent);
     s.set_self_gravity(P.self_gravity);
     if (P.freeze_depth > 0) {
       const std::size_t nf = s.freeze_below(run.bed.depth - P.freeze_depth);

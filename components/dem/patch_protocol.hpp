@@ -29,8 +29,12 @@ struct PatchProtocol {
   /// values at this resolution (deg; 0: only identical ones). A shortcut with a measured error.
   double tilt_reuse_deg = 0.0;
   /// Shortcut: skip simulated time while the bed is at rest (DemSystem QuiescentSkip; off
-  /// when wake_change = 0). Used in every stage.
+  /// when wake_change = 0). In the encounter only, unless quiescent_all_stages: the tilted and
+  /// settled bed is shared by every patch of its slope (tilt_reuse), so computing it in full
+  /// costs little per patch, and a bed tilted in jumps ends in a different state (measured,
+  /// docs/accuracy-vs-speed.md).
   QuiescentSkip quiescent;
+  bool quiescent_all_stages = false;
   /// Shortcut: freeze the grains whose centre lies deeper than this below the bed surface
   /// (m, from the bed's depth) at the start of the tilt (0: off).
   double freeze_depth = 0.0;
