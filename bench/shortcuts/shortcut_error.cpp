@@ -7,11 +7,12 @@
 // between equally valid beds.
 //
 //   shortcut_error VARIANT SLOPE_DEG [RISE_DEG=1.5] [CACHE_DIR=out/bed_cache] [WORK=out/shortcuts/work]
-// VARIANT: full | skip | skip_all | skip_coarse | freeze | tilt_reuse  (or bed: build the cached bed only)
+// VARIANT: full | skip | skip_all | skip_coarse | freeze | tilt_reuse | slab | direct  (or bed: build the cached bed only)
 //   skip         quiescent_skip 1e-3 (rest_acceleration 1e-4) in the encounter; the tilt and
 //                settle in full (so it reuses the full variant's cached tilted bed)
 //   skip_all     the same in every stage (quiescent_all_stages)
 //   skip_coarse  quiescent_skip 3e-3, rest_acceleration 1e-3, in the encounter
+//   slab, direct the optional patch self-gravity (its effect and cost, not a shortcut)
 //   freeze       grains deeper than 0.2 m below the surface frozen (the bed is ~0.44 m deep)
 //   tilt_reuse   the bed tilted and settled for SLOPE - 0.9 deg (a donor facet of the same
 //                2 deg bin) is reused; the encounter then starts at SLOPE
@@ -86,6 +87,8 @@ int main(int argc, char** argv) {
   } else if (variant == "skip_coarse") {
     P.quiescent.wake_change = 3e-3;
     P.quiescent.rest_acceleration = 1e-3;
+  } else if (variant == "slab" || variant == "direct") {  // not shortcuts: the optional self-gravity's effect
+    P.self_gravity.mode = parse_self_gravity_mode(variant);
   } else if (variant == "freeze") {
     P.freeze_depth = 0.2;
   } else if (variant == "tilt_reuse") {
@@ -98,7 +101,7 @@ int main(int argc, char** argv) {
     }
     run_patch(P, drive(donor, rise), 0.0, kWindow, work + "_donor");  // leaves the tilted bed in the cache
   } else if (variant != "full") {
-    std::fprintf(stderr, "unknown variant '%s' (full, skip, skip_all, skip_coarse, freeze, tilt_reuse, bed)\n", variant.c_str());
+    std::fprintf(stderr, "unknown variant '%s' (full, skip, skip_all, skip_coarse, freeze, tilt_reuse, slab, direct, bed)\n", variant.c_str());
     return 2;
   }
   const auto t0 = std::chrono::steady_clock::now();

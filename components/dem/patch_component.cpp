@@ -79,7 +79,7 @@ void DemPatch::finalize() {
   Progress progress(name(), ctx_.quiet);
   dem::PatchCallbacks cb;
   cb.log = [this](const std::string& s) { log(name() + ": " + s); };
-  cb.progress = [&progress](double x) { progress.update(x, "encounter"); };
+  cb.progress = [&progress](double x, const std::string& stage) { progress.update(x, stage); };
   try {
     result_ = run_patch_unit(spec, tape, cb);
   } catch (const dem::DemStabilityError& e) {

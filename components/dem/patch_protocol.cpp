@@ -129,6 +129,16 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   if (!P.cache_dir.empty()) fs::create_directories(P.cache_dir);
   PatchRun run;
   const Vec3 a0 = encounter(t0);
+  // Progress through the whole protocol. Without the skip, advancing in chunks takes exactly
+  // the steps of one call (the step grid is the same), so cached tilted beds stay valid.
+  const double total = P.tilt_time + P.settle_time + (t1 - t0);
+  auto advance_reporting = [&](DemSystem& s, double t_end, const char* stage) {
+    const double chunk = 60.0;
+    while (s.time() < t_end - 1e-9 * s.dt()) {
+      s.advance_to(std::min(t_end, s.time() + chunk));
+      if (cb.progress) cb.progress(std::min(1.0, s.time() / total), stage);
+    }
+  };
   const std::string bkey = bed_key(P);
 
   // The encounter's inputs: a checkpoint is resumed only if they are unchanged.
@@ -188,10 +198,10 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     const double T = P.tilt_time;
     s.set_acceleration([a0, T](double t) { return T > 0 ? tilted(a0, t / T) : a0; });
     say("tilting over " + std::to_string(T) + " s");
-    s.advance_to(T);
+    advance_reporting(s, T, "tilt");
     s.set_acceleration([a0](double) { return a0; });
     say("settling for " + std::to_string(P.settle_time) + " s");
-    s.advance_to(T + P.settle_time);
+    advance_reporting(s, T + P.settle_time, "settle");
     run.settled_kinetic_energy = s.kinetic_energy();
     s.save(tilted_path);
     return s;
@@ -215,7 +225,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     sys.advance_to(next);
     run.rows.push_back(measure(sys, P.threshold));
     if (cb.snapshot) cb.snapshot(sys.time(), sys, start);
-    if (cb.progress) cb.progress((sys.time() - t0) / (t1 - t0));
+    if (cb.progress) cb.progress((P.tilt_time + P.settle_time + sys.time() - t0) / total, "encounter");
     double minutes = std::chrono::duration<double>(Clock::now() - last_save).count() / 60.0;
     if (P.checkpoint_minutes > 0 && minutes >= P.checkpoint_minutes) {
       sys.save(enc_ckpt);

@@ -73,7 +73,8 @@ struct PatchCallbacks {
   std::function<void(const std::string&)> log;
   /// Called at every record time of the encounter with the system (for VTK snapshots).
   std::function<void(double t, const DemSystem&, const std::vector<Vec3>& start)> snapshot;
-  std::function<void(double fraction)> progress;
+  /// Fraction of the patch's simulated time done (tilt, settle, encounter) and the stage.
+  std::function<void(double fraction, const std::string& stage)> progress;
 };
 
 /// Run one patch. `encounter(t)` is the facet's acceleration in the patch frame (z outward
