@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 
+#include "components/output/plot_script.hpp"
 #include "framework/registry.hpp"
 
 namespace tidesurf {
@@ -14,22 +15,6 @@ namespace tidesurf {
 namespace {
 constexpr double kDeg = 180.0 / constants::pi;
 
-std::string shell_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-bool runs_ok(const std::string& cmd) { return std::system((cmd + " >/dev/null 2>&1").c_str()) == 0; }
-
-std::string tail_of(const std::string& path, std::size_t lines) {
-  std::ifstream f(path);
-  std::vector<std::string> all;
-  for (std::string l; std::getline(f, l);) all.push_back(l);
-  std::string out;
-  for (std::size_t i = all.size() > lines ? all.size() - lines : 0; i < all.size(); ++i) out += "\n    " + all[i];
-  return out;
-}
 }  // namespace
 
 ComponentInfo FiguresOutput::info() {
@@ -89,25 +74,7 @@ void FiguresOutput::record(double t) {
   for (double v : s) slopes_.push_back(std::isfinite(v) && v <= constants::pi / 2 ? float(v) : NAN);
 }
 
-std::string FiguresOutput::default_script() {
-  if (const char* dir = std::getenv("TIDESURF_PLOTS_DIR")) return std::string(dir) + "/slope_figures.py";
-  // This file is components/output/figures_writer.cpp of the source tree.
-  namespace fs = std::filesystem;
-  return (fs::path(__FILE__).parent_path().parent_path().parent_path() / "scripts" / "plots" / "slope_figures.py")
-      .lexically_normal()
-      .string();
-}
-
-std::string FiguresOutput::find_python(const std::string& preferred) {
-  std::vector<std::string> candidates;
-  if (!preferred.empty()) candidates.push_back(preferred);
-  if (const char* env = std::getenv("TIDESURF_PYTHON")) candidates.push_back(env);
-  candidates.push_back("python3");
-  candidates.push_back("/usr/bin/python3");
-  for (const auto& c : candidates)
-    if (runs_ok(shell_quote(c) + " -c 'import matplotlib, numpy'")) return c;
-  return "";
-}
+std::string FiguresOutput::default_script() { return plots_dir() + "/slope_figures.py"; }
 
 void FiguresOutput::write_map_csv(const std::string& path) const {
   const BodyModel& b = *body_.value();
@@ -200,17 +167,12 @@ void FiguresOutput::finalize() {
     notes_.push_back(name() + ": figures skipped: " + why);
   };
   const std::string script = params_.has("script") ? params_.string("script") : default_script();
-  if (!std::filesystem::exists(script)) return skip("plot script " + script + " not found");
-  const std::string py = find_python(params_.has("python") ? params_.string("python") : "");
-  if (py.empty()) return skip("no python3 with matplotlib and numpy found (install python3-matplotlib)");
   // One "--views=+x,-x" argument: a bare "-x" would read as an option.
   std::string views;
   for (const auto& v : params_.strings("views")) views += (views.empty() ? "" : ",") + v;
-  const std::string logfile = dir + "/figures.log";
-  const std::string cmd = shell_quote(py) + " " + shell_quote(script) + " " + shell_quote(dir) + " " + shell_quote("--views=" + views) +
-                          " >" + shell_quote(logfile) + " 2>&1";
-  const int rc = std::system(cmd.c_str());
-  if (rc != 0) return skip("plot script failed (exit " + std::to_string(rc) + "), see " + logfile + ":" + tail_of(logfile, 5));
+  const std::string why = run_plot_script(script, {dir, "--views=" + views}, dir + "/figures.log",
+                                          params_.has("python") ? params_.string("python") : "");
+  if (!why.empty()) return skip(why);
   notes_.push_back(name() + ": wrote " + dir + "/max_slope_change_map.png and slope_history.png");
 }
 

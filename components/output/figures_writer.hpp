@@ -28,9 +28,6 @@ class FiguresOutput : public Component {
   void finalize() override;
   std::vector<std::string> summary() const override;
 
-  /// The python interpreter with matplotlib, or "" (tries `python`, $TIDESURF_PYTHON, python3,
-  /// /usr/bin/python3).
-  static std::string find_python(const std::string& preferred);
   /// scripts/plots/slope_figures.py of this source tree (or $TIDESURF_PLOTS_DIR/slope_figures.py).
   static std::string default_script();
 

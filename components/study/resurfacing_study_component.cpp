@@ -13,9 +13,9 @@
 
 #include "components/dem/patch_parameters.hpp"
 #include "components/dem/patch_unit.hpp"
-#include "components/output/figures_writer.hpp"
 #include "components/resurfacing/patch_selection.hpp"
 #include "framework/json.hpp"
+#include "components/output/plot_script.hpp"
 #include "framework/progress.hpp"
 #include "framework/registry.hpp"
 
@@ -27,16 +27,10 @@ namespace {
 
 constexpr double kDeg = 180.0 / constants::pi;
 
-std::string plots_dir() { return fs::path(FiguresOutput::default_script()).parent_path().string(); }
-
 // Draw a figure with one of scripts/plots/*.py; a missing plotting stack is a note, not a failure.
 std::string plot(const std::string& script, const std::vector<std::string>& args) {
-  std::string py = FiguresOutput::find_python("");
-  if (py.empty()) return "figure skipped: no python3 with matplotlib (install python3-matplotlib)";
-  std::string cmd = "'" + py + "' '" + plots_dir() + "/" + script + "'";
-  for (const auto& a : args) cmd += " '" + a + "'";
-  cmd += " >/dev/null 2>&1";
-  return std::system(cmd.c_str()) == 0 ? "" : "figure failed: " + cmd;
+  const std::string why = run_plot_script(plots_dir() + "/" + script, args);
+  return why.empty() ? "" : "figure skipped: " + why;
 }
 
 }  // namespace
