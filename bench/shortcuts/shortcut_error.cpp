@@ -108,6 +108,7 @@ int main(int argc, char** argv) {
   PatchRun run = run_patch(P, drive(slope, rise), 0.0, kWindow, work);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const MovedRow& end = run.rows.back();
+  write_moved_csv(work + "/moved.csv", run.rows);  // the history, to see when grains moved
   std::printf("%s_%g_%g_seed%s,%s,%s,%g,%g,%ld,%.4g,%lld,%.0f,%zu,%.1f\n", variant.c_str(), slope, rise, seed.c_str(),
               variant.c_str(), seed.c_str(), slope, rise, end.moved, end.max_displacement, static_cast<long long>(run.steps), run.skipped_time, run.frozen,
               wall);
