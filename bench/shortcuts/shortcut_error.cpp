@@ -7,10 +7,11 @@
 // between equally valid beds.
 //
 //   shortcut_error VARIANT SLOPE_DEG [RISE_DEG=1.5] [CACHE_DIR=out/bed_cache] [WORK=out/shortcuts/work]
-// VARIANT: full | skip | skip_all | skip_coarse | freeze | tilt_reuse | slab | direct  (or bed: build the cached bed only)
+// VARIANT: full | skip | skip_all | skip_fine | skip_coarse | freeze | tilt_reuse | slab | direct  (or bed: build the cached bed only)
 //   skip         quiescent_skip 1e-3 (rest_acceleration 1e-4) in the encounter; the tilt and
 //                settle in full (so it reuses the full variant's cached tilted bed)
 //   skip_all     the same in every stage (quiescent_all_stages)
+//   skip_fine    quiescent_skip 1e-4, rest_acceleration 2e-5, in the encounter
 //   skip_coarse  quiescent_skip 3e-3, rest_acceleration 1e-3, in the encounter
 //   slab, direct the optional patch self-gravity (its effect and cost, not a shortcut)
 //   freeze       grains deeper than 0.2 m below the surface frozen (the bed is ~0.44 m deep)
@@ -84,6 +85,9 @@ int main(int argc, char** argv) {
     P.quiescent.wake_change = 1e-3;
     P.quiescent.rest_acceleration = 1e-4;
     P.quiescent_all_stages = variant == "skip_all";
+  } else if (variant == "skip_fine") {
+    P.quiescent.wake_change = 1e-4;
+    P.quiescent.rest_acceleration = 2e-5;
   } else if (variant == "skip_coarse") {
     P.quiescent.wake_change = 3e-3;
     P.quiescent.rest_acceleration = 1e-3;
@@ -101,7 +105,7 @@ int main(int argc, char** argv) {
     }
     run_patch(P, drive(donor, rise), 0.0, kWindow, work + "_donor");  // leaves the tilted bed in the cache
   } else if (variant != "full") {
-    std::fprintf(stderr, "unknown variant '%s' (full, skip, skip_all, skip_coarse, freeze, tilt_reuse, slab, direct, bed)\n", variant.c_str());
+    std::fprintf(stderr, "unknown variant '%s' (full, skip, skip_all, skip_fine, skip_coarse, freeze, tilt_reuse, slab, direct, bed)\n", variant.c_str());
     return 2;
   }
   const auto t0 = std::chrono::steady_clock::now();
