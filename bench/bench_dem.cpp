@@ -3,6 +3,7 @@
 //
 // The bed is read from $TIDESURF_DEM_BED, else <source>/build/dem_bench_bed.bin; if that file
 // does not exist it is built once with build_bed (seed 1; takes tens of minutes) and saved.
+// Also the cost of one self-gravity evaluation (slab, direct) on that bed.
 // Run:  build/<dir>/bench/bench_dem --benchmark_repetitions=3
 #include <benchmark/benchmark.h>
 
@@ -54,6 +55,19 @@ void BM_DemStep(benchmark::State& state) {
   state.counters["dt_s"] = s.dt();
 }
 BENCHMARK(BM_DemStep)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// One evaluation of the optional patch self-gravity field on the same bed (docs/dem.md
+// "Patch self-gravity"): range(0) = mode (1 slab, 2 direct), range(1) = threads.
+void BM_SelfGravity(benchmark::State& state) {
+  const Particles& p = settled_bed().particles();
+  SelfGravityOptions o;
+  o.mode = state.range(0) == 1 ? SelfGravityMode::slab : SelfGravityMode::direct;
+  std::vector<double> ax, ay, az;
+  const double L = settled_bed().params().Lx;
+  for (auto _ : state) self_gravity_acceleration(p, L, L, o, ax, ay, az, static_cast<int>(state.range(1)));
+  state.counters["particles"] = static_cast<double>(p.size());
+}
+BENCHMARK(BM_SelfGravity)->Args({1, 1})->Args({2, 1})->Args({2, 2})->UseRealTime()->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();

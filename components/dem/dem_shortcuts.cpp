@@ -84,10 +84,11 @@ DemSystem::RestState DemSystem::rest_state() const {
   return r;
 }
 
-bool DemSystem::at_rest() const {
-  const RestState r = rest_state();
+bool DemSystem::rests(const RestState& r) const {
   return r.max_speed < quiet_.rest_speed && r.median_imbalance < quiet_.rest_acceleration;
 }
+
+bool DemSystem::at_rest() const { return rests(rest_state()); }
 
 void DemSystem::set_self_gravity(const SelfGravityOptions& options) {
   self_gravity_ = options;
@@ -95,13 +96,14 @@ void DemSystem::set_self_gravity(const SelfGravityOptions& options) {
     sgx_.clear(); sgy_.clear(); sgz_.clear();
     return;
   }
-  update_self_gravity();
-}
-
-void DemSystem::update_self_gravity() {
-  // From the rebuild positions, not the current ones: they are in every checkpoint.
+  // From the positions of the last rebuild, not the current ones: they are in every
+  // checkpoint, so a loaded system gets the field the saved one had.
   Particles at = p_;
   at.x = xref_; at.y = yref_; at.z = zref_;
+  update_self_gravity(at);
+}
+
+void DemSystem::update_self_gravity(const Particles& at) {
   self_gravity_acceleration(at, params_.Lx, params_.Ly, self_gravity_, sgx_, sgy_, sgz_, threads());
 }
 
@@ -124,7 +126,7 @@ void DemSystem::advance_to(double t) {
     // so a resumed run makes the same decisions as an uninterrupted one.
     if (quiet_.wake_change > 0 && nstep_ % quiet_.check_interval == 0) {
       const RestState r = rest_state();
-      if (r.max_speed < quiet_.rest_speed && r.median_imbalance < quiet_.rest_acceleration) {
+      if (rests(r)) {
         const double t_limit = r.max_speed > 0 ? std::min(t, t_ + quiet_.skip_displacement / r.max_speed) : t;
         const double t_wake = wake_time(t_limit);
         if (t_wake > t_ + c_.dt) {

@@ -173,7 +173,7 @@ void DemSystem::rebuild() {
   pairs_ = std::move(fresh);
   xref_ = p_.x; yref_ = p_.y; zref_ = p_.z;
   ++nrebuild_;
-  if (!sgx_.empty()) update_self_gravity();
+  if (!sgx_.empty()) update_self_gravity(p_);  // p_ is at the rebuild positions now
 }
 
 void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {

@@ -199,8 +199,10 @@ class DemSystem {
   QuiescentSkip quiet_;
   SelfGravityOptions self_gravity_;
   std::vector<double> sgx_, sgy_, sgz_;  // extra acceleration per grain (empty: none)
-  /// Recomputes sgx_.. from the positions of the last rebuild (xref_..).
-  void update_self_gravity();
+  /// Recomputes sgx_.. for the positions in `at` (always those of the last rebuild).
+  void update_self_gravity(const Particles& at);
+  /// The rest test of QuiescentSkip on a measured state.
+  bool rests(const RestState& r) const;
   double skipped_time_ = 0;
   std::vector<double> scratch_;  // per-block momentum partial sums of a step
 };

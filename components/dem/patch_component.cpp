@@ -1,5 +1,6 @@
 #include "components/dem/patch_component.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -11,17 +12,33 @@ namespace tidesurf {
 
 namespace {
 double slope_of(const Vec3& a_patch) { return std::atan2(std::hypot(a_patch.x(), a_patch.y()), -a_patch.z()) * 180 / M_PI; }
+
+// A facet's slope history on the tape, deg.
+struct FacetSlopes {
+  double initial = 0;
+  double max_rise = 0;        ///< largest rise above the initial slope (>= 0)
+  double extreme_change = 0;  ///< signed change of largest magnitude (as in facets.csv)
+};
+
+FacetSlopes facet_slopes(const Tape& tape, std::size_t f) {
+  FacetSlopes s;
+  s.initial = slope_of(tape.sample(f, 0));
+  for (std::size_t k = 1; k < tape.sample_count(); ++k) {
+    const double c = slope_of(tape.sample(f, k)) - s.initial;
+    s.max_rise = std::max(s.max_rise, c);
+    if (std::fabs(c) > std::fabs(s.extreme_change)) s.extreme_change = c;
+  }
+  return s;
+}
 }  // namespace
 
 std::size_t pick_facet(const Tape& tape, double max_slope_deg, double* initial, double* change) {
   std::size_t best = 0;
   double best_rise = -1e300;
   for (std::size_t f = 0; f < tape.facet_count(); ++f) {
-    double s0 = slope_of(tape.sample(f, 0));
-    if (!(s0 < max_slope_deg) || tape.sample(f, 0).z() >= 0) continue;
-    double rise = 0;
-    for (std::size_t k = 1; k < tape.sample_count(); ++k) rise = std::max(rise, slope_of(tape.sample(f, k)) - s0);
-    if (rise > best_rise) best_rise = rise, best = f, *initial = s0, *change = rise;
+    if (!(slope_of(tape.sample(f, 0)) < max_slope_deg) || tape.sample(f, 0).z() >= 0) continue;
+    const FacetSlopes s = facet_slopes(tape, f);
+    if (s.max_rise > best_rise) best_rise = s.max_rise, best = f, *initial = s.initial, *change = s.max_rise;
   }
   return best;
 }
@@ -65,12 +82,9 @@ void DemPatch::finalize() {
     log(name() + ": facet " + std::to_string(facet_) + " (largest slope rise below 35 deg)");
   } else {
     facet_ = static_cast<std::size_t>(f);
-    // As in facets.csv: the initial slope and the signed extreme of the change.
-    spec.initial_slope_deg = slope_of(tape.sample(facet_, 0));
-    for (std::size_t k = 1; k < tape.sample_count(); ++k) {
-      const double c = slope_of(tape.sample(facet_, k)) - spec.initial_slope_deg;
-      if (std::fabs(c) > std::fabs(spec.max_slope_change_deg)) spec.max_slope_change_deg = c;
-    }
+    const FacetSlopes s = facet_slopes(tape, facet_);
+    spec.initial_slope_deg = s.initial;
+    spec.max_slope_change_deg = s.extreme_change;
   }
   spec.facet = facet_;
   spec.out_dir = ctx_.out_dir;

@@ -245,7 +245,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   run.dt = sys.dt();
   run.k_n = sys.k_n();
   run.skipped_time = sys.skipped_time();
-  run.simulated_time = P.tilt_time + P.settle_time + (t1 - t0);
+  run.simulated_time = total;
   run.frozen = sys.frozen_count();
   // The encounter is done: its checkpoint is no longer needed.
   std::error_code ec;

@@ -33,9 +33,9 @@
 // Lofted particles (Particles::lofted) get zero and exert nothing, and do not count in sigma.
 // Results are deterministic and independent of the thread count.
 //
-// Measured on build/dem_bench_bed.bin (7146 grains, 8 x 8 m, sigma = 1303 kg/m^2; g++ -O2,
-// EPYC 2.1 GHz): slab 0.45-0.6 ms per evaluation (the sort), direct 105 ms on 1 thread and
-// 66 ms on 2 (unloaded machine); one DEM step of that bed takes ~0.9 ms, so neither should run
+// Measured on build/dem_bench_bed.bin (7146 grains, 8 x 8 m, sigma = 1303 kg/m^2; bench_dem
+// BM_SelfGravity, Release, EPYC 2.1 GHz, idle): slab 0.44 ms per evaluation (the sort), direct
+// 108 ms on 1 thread and 54.5 ms on 2; one DEM step of that bed takes ~0.9 ms, so neither should run
 // every step: the field changes only as the grains rearrange. Size relative to |g| = 3e-5
 // m/s^2: at most 4 pi G sigma = 3.6 % (floor), mean +1.06 % (upward) over the top 3 R_max;
 // direct's lateral part is at most 0.24 %, and its band means differ from the slab's by at most

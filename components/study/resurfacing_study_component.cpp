@@ -13,9 +13,9 @@
 
 #include "components/dem/patch_parameters.hpp"
 #include "components/dem/patch_unit.hpp"
+#include "components/output/plot_script.hpp"
 #include "components/resurfacing/patch_selection.hpp"
 #include "framework/json.hpp"
-#include "components/output/plot_script.hpp"
 #include "framework/progress.hpp"
 #include "framework/registry.hpp"
 

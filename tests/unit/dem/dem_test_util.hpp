@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "components/dem/bed_builder.hpp"
 #include "components/dem/dem_system.hpp"
 
 namespace tidesurf::dem::testing {
@@ -19,6 +20,24 @@ inline DemParams free_space_params(double eps = 0.55, double v = 0.1) {
   p.expected_speed = v;
   p.skin = 0.005;
   return p;
+}
+
+/// `n` spheres of 5-8 cm (density 3000 kg/m^3) placed at random, without overlap, in a column
+/// of solid fraction 0.35 over the floor of a 1.2 m periodic box, at rest; contacts stiff enough
+/// for impacts at `expected_speed` with 3 % overlap. No drive is set.
+inline DemSystem random_column(std::size_t n, std::uint64_t seed, double expected_speed) {
+  DemParams p;
+  p.Lx = p.Ly = 1.2;
+  p.expected_speed = expected_speed;
+  p.max_overlap_fraction = 0.03;
+  BedSpec spec;
+  spec.count = n;
+  spec.r_min = 0.05;
+  spec.r_max = 0.08;
+  const auto radii = sample_radii(spec, seed);
+  double H = 0;
+  const auto pos = place_in_column(radii, p.Lx, p.Ly, 0.35, seed, &H);
+  return DemSystem(p, radii, pos, 3000.0);
 }
 
 /// Runs until particles a and b have stopped touching (after having touched) or max_steps.

@@ -22,18 +22,7 @@ namespace {
 Vec3 column_field(double t) { return Vec3(0.3 * std::cos(5.0 * t), 0.2, -2.0); }
 
 DemSystem falling_column(std::size_t n = 200) {
-  DemParams p;
-  p.Lx = p.Ly = 1.2;
-  p.expected_speed = 1.0;
-  p.max_overlap_fraction = 0.03;
-  BedSpec spec;
-  spec.count = n;
-  spec.r_min = 0.05;
-  spec.r_max = 0.08;
-  const auto radii = sample_radii(spec, 7);
-  double H = 0;
-  const auto pos = place_in_column(radii, p.Lx, p.Ly, 0.35, 7, &H);
-  DemSystem s(p, radii, pos, 3000.0);
+  DemSystem s = tidesurf::dem::testing::random_column(n, 7, 1.0);
   for (std::size_t i = 0; i < n; ++i)  // deterministic stirring
     s.set_velocity(i, 0.3 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
   s.set_acceleration(column_field);

@@ -6,7 +6,6 @@
 #include <cstdio>
 #include <cstring>
 
-#include "components/dem/bed_builder.hpp"
 #include "components/dem/dem_system.hpp"
 #include "dem_test_util.hpp"
 
@@ -44,18 +43,7 @@ TEST(DemSelfGravity, LoneGrainFallsWithTheSlabCorrectedAcceleration) {
 // tolerance) would stop the run if the field's work were missing from the account.
 TEST(DemSelfGravity, DirectFieldResumesBitIdentically) {
   auto make = [] {
-    DemParams p;
-    p.Lx = p.Ly = 1.2;
-    p.expected_speed = 1.0;
-    p.max_overlap_fraction = 0.03;
-    BedSpec spec;
-    spec.count = 120;
-    spec.r_min = 0.05;
-    spec.r_max = 0.08;
-    const auto radii = sample_radii(spec, 11);
-    double H = 0;
-    const auto pos = place_in_column(radii, p.Lx, p.Ly, 0.35, 11, &H);
-    DemSystem s(p, radii, pos, 3000.0);
+    DemSystem s = tidesurf::dem::testing::random_column(120, 11, 1.0);
     s.set_acceleration([](double) { return Vec3(0.1, 0, -2.0); });
     return s;
   };

@@ -7,7 +7,6 @@
 #include <cstdio>
 #include <cstring>
 
-#include "components/dem/bed_builder.hpp"
 #include "components/dem/dem_system.hpp"
 #include "dem_test_util.hpp"
 
@@ -165,18 +164,7 @@ TEST(DemShortcuts, InconsistentSkipOptionsAreRefused) {
 // still carry the grains above (nothing sinks through them), and their mutual pairs leave
 // the neighbour list; the flags survive a checkpoint.
 TEST(DemShortcuts, FrozenSubstrateHoldsStillAndCarriesTheGrainsAbove) {
-  DemParams p;
-  p.Lx = p.Ly = 1.2;
-  p.expected_speed = 0.5;
-  p.max_overlap_fraction = 0.03;
-  BedSpec spec;
-  spec.count = 150;
-  spec.r_min = 0.05;
-  spec.r_max = 0.08;
-  const auto radii = sample_radii(spec, 3);
-  double H = 0;
-  const auto pos = place_in_column(radii, p.Lx, p.Ly, 0.35, 3, &H);
-  DemSystem s(p, radii, pos, 3000.0);
+  DemSystem s = tidesurf::dem::testing::random_column(150, 3, 0.5);
   s.set_acceleration([](double) { return Vec3(0, 0, -2.0); });
   s.advance_to(4.0);  // fallen and mostly settled
   const std::size_t pairs_before = s.pair_list_size();
