@@ -12,6 +12,12 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TIDESURF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIDESURF_BUILD_BENCH "Build Google Benchmark programs in bench/" ON)
+# Code for this machine's instruction set (AVX2/AVX-512 where present): the DEM force loop runs
+# about 1.15x faster than with the generic x86-64 baseline (docs/performance.md). Fused
+# multiply-adds stay off (-ffp-contract=off; g++ would fuse by default once FMA is available):
+# they change rounding, and the DEM's settling tests and the gravity fixtures are compared with
+# the generic build's numbers. Turn the option off for a binary that must run on other CPUs.
+option(TIDESURF_NATIVE "Compile for the build machine's CPU (-march=native)" ON)
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
@@ -21,6 +27,14 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(ZLIB REQUIRED)
 find_package(MPI COMPONENTS CXX)   # optional: runs across machines
+
+include(CheckCXXCompilerFlag)
+if(TIDESURF_NATIVE)
+  check_cxx_compiler_flag(-march=native TIDESURF_HAS_MARCH_NATIVE)
+  if(TIDESURF_HAS_MARCH_NATIVE)
+    add_compile_options(-march=native -ffp-contract=off)
+  endif()
+endif()
 
 add_library(tidesurf_warnings INTERFACE)
 target_compile_options(tidesurf_warnings INTERFACE -Wall -Wextra -Wpedantic)

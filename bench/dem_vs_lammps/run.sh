@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Side-by-side throughput of tidesurf's DEM and LAMMPS 'pair_style granular' on the same
 # settled bed, 1 and 2 cores, runs alternated, best of 3.
-# usage: bench/dem_vs_lammps/run.sh [BED.bin] [STEPS]
+# usage: [ARCH="-march=..."] bench/dem_vs_lammps/run.sh [BED.bin] [STEPS]
 #   BED.bin defaults to build/dem_bench_bed.bin (made by bench_dem on first use).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -13,9 +13,11 @@ mkdir -p "$work"
 command -v lmp >/dev/null || { echo "lmp not found: apt-get install -y --no-install-recommends lammps"; exit 1; }
 
 # The engine's own sources only (the framework component files beside them need VTK etc.).
-srcs=$(printf "$root/components/dem/%s " dem_params.cpp dem_system.cpp dem_io.cpp \
-       neighbor_list.cpp bed_builder.cpp)
-g++ -O3 -DNDEBUG -std=c++17 -fopenmp -I"$root" -I/usr/include/eigen3 \
+srcs=$(printf "$root/components/dem/%s " dem_params.cpp dem_system.cpp dem_shortcuts.cpp \
+       dem_io.cpp neighbor_list.cpp bed_builder.cpp self_gravity.cpp)
+# The flags of the CMake build (TIDESURF_NATIVE); ARCH="" gives the generic x86-64 baseline.
+arch=${ARCH--march=native -ffp-contract=off}
+g++ -O3 $arch -DNDEBUG -std=c++17 -fopenmp -I"$root" -I/usr/include/eigen3 \
     "$here/dem_tools.cpp" $srcs -lz -o "$work/dem_tools"
 "$work/dem_tools" export "$bed" "$work/bed.data" > "$work/constants.sh"
 # shellcheck disable=SC1091
