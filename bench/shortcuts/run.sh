@@ -7,7 +7,10 @@
 #
 # Env: SLOPES (default "36 38 40.5"), RISE (default 1.5), SEEDS (bed realisations, default 1;
 # the spread between seeds of the full computation is the scale a shortcut's error is judged
-# against). Two runs at a time, one thread each.
+# against); EXPECTED_SPEED, TILT_HOURS, SETTLE_HOURS pass through to shortcut_error (off their
+# defaults the case names change, so such rows never pass for default ones, and this script
+# does not see them as finished: bench/shortcuts/stiffness.sh does). Two runs at a time,
+# one thread each.
 # Rows go to OUT_DIR/synthetic.csv; finished (case, variant) rows are kept (delete to rerun).
 set -euo pipefail
 here="$(cd "$(dirname "$0")/../.." && pwd)"
@@ -24,7 +27,9 @@ tool="$here/build/shortcut_error"
     components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,patch_protocol,self_gravity}.cpp \
     framework/digest.cpp -lz -o "$tool" )
 csv="$out/synthetic.csv"
-[ -f "$csv" ] || echo "case,variant,seed,initial_slope_deg,slope_rise_deg,moved,max_displacement_m,steps,skipped_s,frozen,wall_s" > "$csv"
+# shortcut_error's row has 8 more columns since the stiffness study (bench/shortcuts/stiffness.sh);
+# they come last, so a synthetic.csv begun with the older 11-column header still reads in table.py.
+[ -f "$csv" ] || echo "case,variant,seed,initial_slope_deg,slope_rise_deg,moved,max_displacement_m,steps,skipped_s,frozen,wall_s,expected_speed_m_s,tilt_h,settle_h,dt_s,k_n,prep_wall_s,bed_steps,encounter_steps" > "$csv"
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
 # The shared beds first (one build each, then every run loads them).
 for seed in "${seeds[@]}"; do SEED=$seed "$tool" bed 0 0 "$out/bed_cache" "$out/work" > /dev/null; done
