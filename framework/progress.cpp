@@ -41,10 +41,20 @@ void Progress::update(double fraction, const std::string& detail) {
   auto now = std::chrono::steady_clock::now();
   double elapsed = std::chrono::duration<double>(now - start_).count();
   double since = std::chrono::duration<double>(now - last_).count();
+  // The estimate comes from the progress since the fraction first moved, not since start:
+  // a run that resumed at 60 % or spent half an hour building a bed at 0 % would otherwise
+  // be promised far too long (or too short) a remainder.
+  if (moved_from_ < 0 && fraction > 0) {
+    moved_from_ = fraction;
+    moved_at_ = now;
+  }
   if (elapsed < kShowAfter) return;
   if (shown_ && since < (tty_ ? kTtyInterval : kLogInterval)) return;
   last_ = now;
-  double left = fraction > 1e-6 ? elapsed * (1.0 - fraction) / fraction : NAN;
+  const double moving = std::chrono::duration<double>(now - moved_at_).count();
+  double left = (moved_from_ >= 0 && fraction > moved_from_ + 1e-9)
+                    ? moving * (1.0 - fraction) / (fraction - moved_from_)
+                    : NAN;
   std::fprintf(stderr, "%s[%s] %5.1f%%  %s  elapsed %s, ~%s left%s", tty_ ? "\r" : "", label_.c_str(),
                100.0 * fraction, detail.c_str(), format_duration(elapsed).c_str(), format_duration(left).c_str(),
                tty_ ? "   " : "\n");

@@ -25,6 +25,8 @@ class Progress {
   bool shown_ = false;
   std::chrono::steady_clock::time_point start_;
   std::chrono::steady_clock::time_point last_;
+  double moved_from_ = -1;  // first fraction above 0 seen, and when (for the estimate)
+  std::chrono::steady_clock::time_point moved_at_;
 };
 
 std::string format_duration(double seconds);  ///< "42 s", "3 min 20 s", "1 h 05 min"

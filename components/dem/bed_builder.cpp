@@ -177,7 +177,7 @@ BedReport measure_bed(const DemSystem& s) {
 }
 
 DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t seed,
-                    BedReport* report) {
+                    BedReport* report, const BedProgressFn& progress) {
   validate(params);
   if (spec.stage_gravity.empty())
     throw std::invalid_argument("BedSpec.stage_gravity: need at least one stage");
@@ -222,6 +222,14 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
       if (spec.verbose)
         std::cerr << "build_bed: stage " << st << " g = " << g << " t = " << dt_stage
                   << " s KE = " << ke << " J (rest < " << ke_rest << ")\n";
+      if (progress) {
+        std::ostringstream m;
+        m.precision(3);
+        m << "building the bed: stage " << st + 1 << " of " << spec.stage_gravity.size()
+          << " (g = " << g << " m/s^2), " << dt_stage << " s of at most " << spec.stage_max_time
+          << " s, KE " << ke / ke_rest << "x the rest level";
+        progress(m.str());
+      }
       if (dt_stage >= spec.stage_min_time && ke < ke_rest) break;
       if (dt_stage >= spec.stage_max_time) break;
     }

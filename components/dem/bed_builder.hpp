@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -64,10 +65,15 @@ std::vector<double> sample_radii(const BedSpec& spec, std::uint64_t seed);
 std::vector<Vec3> place_in_column(const std::vector<double>& radii, double Lx, double Ly,
                                   double column_fraction, std::uint64_t seed, double* height);
 
+/// Called every 0.25 s of simulated settling with a line saying where the build is (stage,
+/// simulated time, kinetic energy against the stage's rest level): a full-size bed takes
+/// tens of minutes.
+using BedProgressFn = std::function<void(const std::string& detail)>;
+
 /// Builds and settles the bed. The returned system carries `params` (its k_n and dt) and
 /// the last stage's gravity; time is reset to 0 and displacements are measured from the end.
 DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t seed,
-                    BedReport* report = nullptr);
+                    BedReport* report = nullptr, const BedProgressFn& progress = {});
 
 /// Tiles a settled periodic bed nx x ny times laterally (box nx Lx x ny Ly): because the unit
 /// bed is periodic, the copies join seamlessly. Positions, velocities and spins are copied;

@@ -109,13 +109,13 @@ std::string bed_key(const PatchProtocol& p) {
 }
 
 std::string ensure_bed(const PatchProtocol& P, const std::string& work_dir, BedReport* report,
-                       const std::function<void(const std::string&)>& log) {
+                       const std::function<void(const std::string&)>& log, const BedProgressFn& progress) {
   const std::string dir = P.cache_dir.empty() ? work_dir : P.cache_dir;
   fs::create_directories(dir);
   const std::string path = dir + "/bed_" + bed_key(P) + ".bed";
   if (fs::exists(path)) return path;
   if (log) log("building a bed of " + std::to_string(P.bed.count) + " spheres (cached in " + path + ")");
-  DemSystem b = build_bed(P.params, P.bed, P.seed, report);
+  DemSystem b = build_bed(P.params, P.bed, P.seed, report, progress);
   b.save(path);
   return path;
 }
@@ -182,7 +182,10 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
       run.settled_kinetic_energy = s.kinetic_energy();
       return s;
     }
-    DemSystem s = DemSystem::load(ensure_bed(P, work_dir, &run.bed, cb.log));
+    // The bed comes before the protocol's clock: its lines ride on the progress at 0 %.
+    BedProgressFn bed_progress;
+    if (cb.progress) bed_progress = [&cb](const std::string& detail) { cb.progress(0.0, detail); };
+    DemSystem s = DemSystem::load(ensure_bed(P, work_dir, &run.bed, cb.log, bed_progress));
     if (run.bed.depth == 0) run.bed = measure_bed(s);  // loaded from the cache: measure it again
     run.bed_kinetic_energy = s.kinetic_energy();
     if (P.threads > 0) s.set_threads(P.threads);

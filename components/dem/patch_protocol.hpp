@@ -91,7 +91,9 @@ std::string bed_key(const PatchProtocol& protocol);
 
 /// Build the protocol's bed into its cache unless it is there; returns its path. Call once
 /// before running patches in parallel, so they share one bed instead of each building it.
+/// `progress` hears the bed builder's lines (BedProgressFn) while a bed is being built.
 std::string ensure_bed(const PatchProtocol& protocol, const std::string& work_dir, BedReport* report = nullptr,
-                       const std::function<void(const std::string&)>& log = {});
+                       const std::function<void(const std::string&)>& log = {},
+                       const BedProgressFn& progress = {});
 
 }  // namespace tidesurf::dem

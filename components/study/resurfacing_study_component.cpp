@@ -145,11 +145,13 @@ void ResurfacingStudy::finalize() {
       " finished earlier or on other ranks, " + std::to_string(mine.size()) + " to run here on " +
       std::to_string(workers) + " threads");
 
-  if (!mine.empty()) dem::ensure_bed(protocol, units_dir, nullptr, [this](const std::string& s) { log(name() + ": " + s); });
+  Progress progress(name(), ctx_.quiet);
+  if (!mine.empty())
+    dem::ensure_bed(protocol, units_dir, nullptr, [this](const std::string& s) { log(name() + ": " + s); },
+                    [&progress](const std::string& detail) { progress.update(0.0, detail); });
   std::atomic<size_t> next{0}, done{0}, failed{0}, running{0};
   std::mutex mu;
   std::vector<std::string> errors;
-  Progress progress(name(), ctx_.quiet);
   auto wall0 = std::chrono::steady_clock::now();
   auto worker = [&] {
     for (size_t j; (j = next++) < mine.size();) {

@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "components/dem/bed_builder.hpp"
 
@@ -54,8 +56,11 @@ struct SmallBed {
   DemParams p;
   BedSpec spec;
   BedReport rep;
+  std::vector<std::string> progress;  ///< the builder's progress lines
   DemSystem bed;
-  SmallBed() : p(params()), spec(specs()), bed(build_bed(p, spec, 5, &rep)) {}
+  SmallBed()
+      : p(params()), spec(specs()),
+        bed(build_bed(p, spec, 5, &rep, [this](const std::string& l) { progress.push_back(l); })) {}
   static DemParams params() {
     DemParams p;
     p.Lx = p.Ly = 1.2;
@@ -74,6 +79,18 @@ const SmallBed& small_bed() {
   return b;
 }
 }  // namespace
+
+// A full-size bed takes tens of minutes: the builder says where it is, stage by stage, in
+// order, every 0.25 s of simulated settling.
+TEST(DemBed, BuildReportsProgressStageByStage) {
+  const SmallBed& b = small_bed();
+  ASSERT_FALSE(b.progress.empty());
+  EXPECT_NE(b.progress.front().find("stage 1 of 3"), std::string::npos) << b.progress.front();
+  EXPECT_NE(b.progress.back().find("stage 3 of 3"), std::string::npos) << b.progress.back();
+  EXPECT_NE(b.progress.back().find("x the rest level"), std::string::npos) << b.progress.back();
+  // One line per 0.25 s advance: as many lines as quarter seconds simulated.
+  EXPECT_NEAR(static_cast<double>(b.progress.size()), b.rep.simulated_time / 0.25, 3.0);
+}
 
 // The reduced bed settles to rest with a plausible random packing; the report is
 // self-consistent.
