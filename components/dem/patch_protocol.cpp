@@ -200,10 +200,20 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     s.reset_clock(0.0);
     const double T = P.tilt_time;
     s.set_acceleration([a0, T](double t) { return T > 0 ? tilted(a0, t / T) : a0; });
-    say("tilting over " + std::to_string(T) + " s");
+    {
+      char m[200];
+      const double slope = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * 180.0 / constants::pi;
+      std::snprintf(m, sizeof m, "tilting to %.2f deg over %.3g h (k_n = %.4g N/m, dt = %.3g s: %.3g steps)", slope,
+                    T / 3600.0, s.k_n(), s.dt(), T / s.dt());
+      say(m);
+    }
     advance_reporting(s, T, "tilt");
     s.set_acceleration([a0](double) { return a0; });
-    say("settling for " + std::to_string(P.settle_time) + " s");
+    {
+      char m[64];
+      std::snprintf(m, sizeof m, "settling for %.3g h", P.settle_time / 3600.0);
+      say(m);
+    }
     advance_reporting(s, T + P.settle_time, "settle");
     run.settled_kinetic_energy = s.kinetic_energy();
     s.save(tilted_path);
