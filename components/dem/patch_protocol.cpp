@@ -132,10 +132,12 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   // Progress through the whole protocol. Without the skip, advancing in chunks takes exactly
   // the steps of one call (the step grid is the same), so cached tilted beds stay valid.
   const double total = P.tilt_time + P.settle_time + (t1 - t0);
-  auto advance_reporting = [&](DemSystem& s, double t_end, const char* stage) {
+  auto advance_reporting = [&](DemSystem& s, double t_end, const char* stage,
+                               const std::function<void(const DemSystem&)>& after_chunk) {
     const double chunk = 60.0;
     while (s.time() < t_end - 1e-9 * s.dt()) {
       s.advance_to(std::min(t_end, s.time() + chunk));
+      after_chunk(s);
       if (cb.progress) cb.progress(std::min(1.0, s.time() / total), stage);
     }
   };
@@ -153,29 +155,32 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   const std::string enc_ckpt = work_dir + "/encounter_" + ekey.hex() + ".ckpt";
   const std::string enc_rows = work_dir + "/encounter_" + ekey.hex() + ".rows.csv";
 
+  // Tilted and settled bed: cached by the bed and the initial acceleration (rounded when
+  // the reuse shortcut is on).
+  Digest tkey;
+  tkey.add(bkey);
+  tkey.add_value(P.tilt_time);
+  tkey.add_value(P.settle_time);
+  if (shapes_the_tilt(P)) add_shortcuts(tkey, P);  // keys without shortcuts stay as they were
+  Vec3 key_a0 = a0;
+  if (P.tilt_reuse_deg > 0) {
+    double slope = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * 180 / M_PI;
+    double q = std::round(slope / P.tilt_reuse_deg) * P.tilt_reuse_deg * M_PI / 180;
+    double mag = std::exp(std::round(std::log(a0.norm()) / 0.01) * 0.01);  // 1 % magnitude bins
+    key_a0 = mag * Vec3(std::sin(q), 0, -std::cos(q));
+  }
+  tkey.add_value(key_a0.x()), tkey.add_value(key_a0.y()), tkey.add_value(key_a0.z());
+  const std::string cache = P.cache_dir.empty() ? work_dir : P.cache_dir;
+  const std::string tilted_path = cache + "/tilted_" + tkey.hex() + ".bed";
+
   DemSystem sys = [&]() -> DemSystem {
     if (fs::exists(enc_ckpt) && fs::exists(enc_rows)) {
       run.notes += "resumed from " + enc_ckpt + "; ";
       run.rows = read_rows(enc_rows);
+      // The settled state is the tilted bed's (normally still in the cache).
+      if (fs::exists(tilted_path)) run.settled_kinetic_energy = DemSystem::load(tilted_path).kinetic_energy();
       return DemSystem::load(enc_ckpt);
     }
-    // Tilted and settled bed: cached by the bed and the initial acceleration (rounded when
-    // the reuse shortcut is on).
-    Digest tkey;
-    tkey.add(bkey);
-    tkey.add_value(P.tilt_time);
-    tkey.add_value(P.settle_time);
-    if (shapes_the_tilt(P)) add_shortcuts(tkey, P);  // keys without shortcuts stay as they were
-    Vec3 key_a0 = a0;
-    if (P.tilt_reuse_deg > 0) {
-      double slope = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * 180 / M_PI;
-      double q = std::round(slope / P.tilt_reuse_deg) * P.tilt_reuse_deg * M_PI / 180;
-      double mag = std::exp(std::round(std::log(a0.norm()) / 0.01) * 0.01);  // 1 % magnitude bins
-      key_a0 = mag * Vec3(std::sin(q), 0, -std::cos(q));
-    }
-    tkey.add_value(key_a0.x()), tkey.add_value(key_a0.y()), tkey.add_value(key_a0.z());
-    const std::string dir = P.cache_dir.empty() ? work_dir : P.cache_dir;
-    const std::string tilted_path = dir + "/tilted_" + tkey.hex() + ".bed";
     if (fs::exists(tilted_path)) {
       run.notes += "reused tilted bed " + tilted_path + "; ";
       DemSystem s = DemSystem::load(tilted_path);
@@ -185,40 +190,68 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     // The bed comes before the protocol's clock: its lines ride on the progress at 0 %.
     BedProgressFn bed_progress;
     if (cb.progress) bed_progress = [&cb](const std::string& detail) { cb.progress(0.0, detail); };
-    DemSystem s = DemSystem::load(ensure_bed(P, work_dir, &run.bed, cb.log, bed_progress));
+    const std::string bed_path = ensure_bed(P, work_dir, &run.bed, cb.log, bed_progress);
+    // The tilt and settle of a full-size bed take hours: they checkpoint too (per patch, in
+    // work_dir, so patches preparing the same tilted bed at once never share a file).
+    const std::string prep_ckpt = work_dir + "/prepare_" + tkey.hex() + ".ckpt";
+    const bool resumed = fs::exists(prep_ckpt);
+    DemSystem s = DemSystem::load(bed_path);
     if (run.bed.depth == 0) run.bed = measure_bed(s);  // loaded from the cache: measure it again
     run.bed_kinetic_energy = s.kinetic_energy();
-    if (P.threads > 0) s.set_threads(P.threads);
-    if (P.quiescent_all_stages) s.set_quiescent_skip(P.quiescent);
-    s.set_self_gravity(P.self_gravity);
-    if (P.freeze_depth > 0) {
-      const std::size_t nf = s.freeze_below(run.bed.depth - P.freeze_depth);
-      say("frozen substrate: " + std::to_string(nf) + " of " + std::to_string(s.size()) +
-          " grains deeper than " + std::to_string(P.freeze_depth) + " m below the surface");
+    if (resumed) {
+      s = DemSystem::load(prep_ckpt);
+      run.notes += "resumed from " + prep_ckpt + "; ";
     }
+    if (P.threads > 0) s.set_threads(P.threads);
+    if (P.quiescent_all_stages) s.set_quiescent_skip(P.quiescent);  // neither is in the file
+    s.set_self_gravity(P.self_gravity);
+    if (!resumed) {
+      if (P.freeze_depth > 0) {  // the frozen flags are in the checkpoint
+        const std::size_t nf = s.freeze_below(run.bed.depth - P.freeze_depth);
+        say("frozen substrate: " + std::to_string(nf) + " of " + std::to_string(s.size()) +
+            " grains deeper than " + std::to_string(P.freeze_depth) + " m below the surface");
+      }
+      s.reset_clock(0.0);
+    }
+    auto last_save = Clock::now();
+    auto checkpoint = [&](const DemSystem& now) {
+      const double minutes = std::chrono::duration<double>(Clock::now() - last_save).count() / 60.0;
+      if (P.checkpoint_minutes > 0 && minutes >= P.checkpoint_minutes) {
+        now.save(prep_ckpt);
+        last_save = Clock::now();
+      }
+    };
     // Tilt, then settle under the facet's initial acceleration.
-    s.reset_clock(0.0);
     const double T = P.tilt_time;
-    s.set_acceleration([a0, T](double t) { return T > 0 ? tilted(a0, t / T) : a0; });
-    {
+    if (s.time() < T - 1e-9 * s.dt()) {
+      s.set_acceleration([a0, T](double t) { return T > 0 ? tilted(a0, t / T) : a0; });
       char m[200];
       const double slope = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * 180.0 / constants::pi;
-      std::snprintf(m, sizeof m, "tilting to %.2f deg over %.3g h (k_n = %.4g N/m, dt = %.3g s: %.3g steps)", slope,
-                    T / 3600.0, s.k_n(), s.dt(), T / s.dt());
+      std::snprintf(m, sizeof m, "tilting to %.2f deg over %.3g h (k_n = %.4g N/m, dt = %.3g s: %.3g steps)%s", slope,
+                    T / 3600.0, s.k_n(), s.dt(), T / s.dt(), resumed ? ", resumed" : "");
       say(m);
+      advance_reporting(s, T, "tilt", checkpoint);
     }
-    advance_reporting(s, T, "tilt");
     s.set_acceleration([a0](double) { return a0; });
     {
       char m[64];
       std::snprintf(m, sizeof m, "settling for %.3g h", P.settle_time / 3600.0);
       say(m);
     }
-    advance_reporting(s, T + P.settle_time, "settle");
+    advance_reporting(s, T + P.settle_time, "settle", checkpoint);
     run.settled_kinetic_energy = s.kinetic_energy();
     s.save(tilted_path);
+    std::error_code ec;
+    fs::remove(prep_ckpt, ec);  // the tilted bed replaces it
     return s;
   }();
+  // A run that reused a tilted bed or resumed still reports the bed it stands on.
+  const std::string bed_file = cache + "/bed_" + bkey + ".bed";
+  if (run.bed.depth == 0 && fs::exists(bed_file)) {
+    const DemSystem bed = DemSystem::load(bed_file);
+    run.bed = measure_bed(bed);
+    run.bed_kinetic_energy = bed.kinetic_energy();
+  }
   if (P.threads > 0) sys.set_threads(P.threads);
   sys.set_quiescent_skip(P.quiescent);
   sys.set_self_gravity(P.self_gravity);

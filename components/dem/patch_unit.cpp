@@ -170,7 +170,7 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
   bed["depth_m"] = run.bed.depth;
   bed["coordination"] = run.bed.coordination;
   bed["kinetic_energy_J"] = run.bed.kinetic_energy;
-  bed["note"] = run.bed.depth > 0 ? "built in this run" : "loaded from the bed cache (see the run that built it)";
+  bed["note"] = run.bed.steps > 0 ? "built in this run" : "measured on the cached bed (built by an earlier run)";
   j["notes"] = run.notes;
   j["wall_time_s"] = result.wall_s;
   write_file_atomic(dir + "/result.json", j.dump());

@@ -20,28 +20,27 @@ namespace fs = std::filesystem;
 
 namespace {
 
-std::string patch_scenario(const std::string& dir, const std::string& name, const std::string& checkpoint) {
+std::string patch_scenario(const std::string& dir, const std::string& name, const std::string& checkpoint,
+                           const std::string& tilt = "0.003 h", const std::string& beds = "beds") {
   return write(dir + "/" + name + ".yaml",
                "time: {start: 0 s, stop: 0 s}\n"
                "components:\n"
                "  patch:\n    type: dem.patch\n    tape: " + dir + "/dyn/tape.bin\n    facet: -1\n"
                "    particles: 60\n    box: 1.2 m\n    expected_speed: 0.001 m/s\n"
-               "    tilt_time: 0.003 h\n    settle_time: 0.003 h\n    record_interval: 60 s\n"
-               "    checkpoint_minutes: " + checkpoint + "\n    cache_dir: " + dir + "/beds\n");
+               "    tilt_time: " + tilt + "\n    settle_time: 0.003 h\n    record_interval: 60 s\n"
+               "    checkpoint_minutes: " + checkpoint + "\n    cache_dir: " + dir + "/" + beds + "\n");
 }
 
-bool any_checkpoint(const std::string& work) {
+/// A checkpoint whose file name starts with `prefix` in `work` ("" for any).
+bool has_checkpoint(const std::string& work, const std::string& prefix) {
   if (!fs::exists(work)) return false;
   for (const auto& e : fs::directory_iterator(work))
-    if (e.path().extension() == ".ckpt") return true;
+    if (e.path().extension() == ".ckpt" && e.path().filename().string().rfind(prefix, 0) == 0) return true;
   return false;
 }
 
-}  // namespace
-
-TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
-  std::string dir = temp_dir("patch_resume");
-  // A tape: the cheapest dynamics that still has a tide (point-mass gravity, 20 min window).
+/// The cheapest dynamics that still has a tide (point-mass gravity, 20 min window): the tape.
+Result tape_for(const std::string& dir) {
   write(dir + "/dyn.yaml",
         "time: {start: -0.2 h, stop: 0.1 h, sync: 60 s}\n"
         "components:\n"
@@ -51,21 +50,20 @@ TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
         "  spin: {type: spin.cvode, orientation: {earth_axis: x}}\n"
         "  surface: {type: surface.acceleration}\n"
         "  tape: {type: output.tape}\n");
-  Result r = run("run " + dir + "/dyn.yaml --out " + dir + "/dyn --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
+  return run("run " + dir + "/dyn.yaml --out " + dir + "/dyn --quiet");
+}
 
-  r = run("run " + patch_scenario(dir, "whole", "0 min") + " --out " + dir + "/whole --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-
-  // The same patch with a checkpoint at every record, killed as soon as the first one exists.
-  std::string killed = patch_scenario(dir, "killed", "0.0001 min");
-  std::string out = dir + "/killed";
+/// Starts `scenario` in the background, SIGKILLs it as soon as a checkpoint named `prefix`*
+/// exists in its unit's work folder, and returns the unit folder ("" when none appeared; the
+/// test then fails). `*finished` is set when the run ended before the kill landed.
+std::string kill_at_checkpoint(const std::string& dir, const std::string& scenario, const std::string& out,
+                               const std::string& prefix, bool* finished) {
   std::string pidfile = dir + "/pid";
-  std::system((std::string(TIDESURF_BINARY) + " run " + killed + " --out " + out + " --quiet >/dev/null 2>&1 & echo $! > " +
+  std::system((std::string(TIDESURF_BINARY) + " run " + scenario + " --out " + out + " --quiet >/dev/null 2>&1 & echo $! > " +
                pidfile).c_str());
   pid_t pid = 0;
   std::ifstream(pidfile) >> pid;
-  ASSERT_GT(pid, 0);
+  if (pid <= 0) return "";
   std::string unit;
   auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
   bool checkpointed = false;
@@ -73,7 +71,7 @@ TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
     if (fs::exists(out))
       for (const auto& e : fs::directory_iterator(out))
         if (e.path().filename().string().rfind("patch_", 0) == 0) unit = e.path().string();
-    if (!unit.empty() && any_checkpoint(unit + "/work")) {
+    if (!unit.empty() && has_checkpoint(unit + "/work", prefix)) {
       checkpointed = true;
       break;
     }
@@ -81,13 +79,12 @@ TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
   }
   ::kill(pid, SIGKILL);
   std::system(("while kill -0 " + std::to_string(pid) + " 2>/dev/null; do sleep 0.05; done").c_str());
-  ASSERT_TRUE(checkpointed) << "no checkpoint appeared";
-  if (fs::exists(unit + "/result.json")) GTEST_SKIP() << "the run finished before the kill landed";
+  *finished = checkpointed && fs::exists(unit + "/result.json");
+  return checkpointed ? unit : "";
+}
 
-  r = run("run " + killed + " --out " + out + " --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::string whole_unit = unit;
-  whole_unit.replace(whole_unit.find("/killed/"), 8, "/whole/");
+/// The fields of result.json that must match between a resumed and an uninterrupted run.
+void expect_same_result(const std::string& unit, const std::string& whole_unit) {
   EXPECT_EQ(read(unit + "/moved.csv"), read(whole_unit + "/moved.csv"));
   std::string a = read(unit + "/result.json"), b = read(whole_unit + "/result.json");
   EXPECT_THAT(a, HasSubstr("resumed from"));
@@ -95,6 +92,61 @@ TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
     size_t p = s.find("\"" + key + "\"");
     return s.substr(p, s.find('\n', p) - p);
   };
-  for (const char* key : {"resurfaced_pct", "moved_count", "final_kinetic_energy_J", "steps"})
+  for (const char* key : {"resurfaced_pct", "moved_count", "final_kinetic_energy_J", "steps", "settled_kinetic_energy_J"})
     EXPECT_EQ(field(a, key), field(b, key)) << key;
+}
+
+}  // namespace
+
+TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
+  std::string dir = temp_dir("patch_resume");
+  Result r = tape_for(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  r = run("run " + patch_scenario(dir, "whole", "0 min") + " --out " + dir + "/whole --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  // The same patch with a checkpoint at every record, killed as soon as the first one exists.
+  std::string killed = patch_scenario(dir, "killed", "0.0001 min");
+  std::string out = dir + "/killed";
+  bool finished = false;
+  std::string unit = kill_at_checkpoint(dir, killed, out, "encounter_", &finished);
+  ASSERT_FALSE(unit.empty()) << "no encounter checkpoint appeared";
+  if (finished) GTEST_SKIP() << "the run finished before the kill landed";
+
+  r = run("run " + killed + " --out " + out + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::string whole_unit = unit;
+  whole_unit.replace(whole_unit.find("/killed/"), 8, "/whole/");
+  expect_same_result(unit, whole_unit);
+}
+
+// The tilt of a full-size bed takes hours, so it checkpoints too: a run killed in the middle of
+// its tilt resumes there (not from the untilted bed) and ends as the uninterrupted run does.
+TEST(PatchResume, RunKilledInTheTiltResumesThereToTheUninterruptedResult) {
+  std::string dir = temp_dir("patch_resume_tilt");
+  Result r = tape_for(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  // 0.05 h of tilt: three 60 s chunks, so the checkpoint after the first lands mid-tilt.
+  r = run("run " + patch_scenario(dir, "whole", "0 min", "0.05 h") + " --out " + dir + "/whole --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+
+  // Its own cache holding only the bed, so that it has to tilt (not reuse the tilted bed).
+  fs::create_directories(dir + "/beds_killed");
+  for (const auto& e : fs::directory_iterator(dir + "/beds"))
+    if (e.path().filename().string().rfind("bed_", 0) == 0)
+      fs::copy_file(e.path(), dir + "/beds_killed/" + e.path().filename().string(), fs::copy_options::overwrite_existing);
+  std::string killed = patch_scenario(dir, "killed", "0.0001 min", "0.05 h", "beds_killed");
+  std::string out = dir + "/killed";
+  bool finished = false;
+  std::string unit = kill_at_checkpoint(dir, killed, out, "prepare_", &finished);
+  ASSERT_FALSE(unit.empty()) << "no checkpoint of the tilt appeared";
+  if (finished) GTEST_SKIP() << "the run finished before the kill landed";
+
+  r = run("run " + killed + " --out " + out + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::string whole_unit = unit;
+  whole_unit.replace(whole_unit.find("/killed/"), 8, "/whole/");
+  expect_same_result(unit, whole_unit);
+  // The preparation checkpoint is gone once the tilted bed exists.
+  EXPECT_FALSE(has_checkpoint(unit + "/work", "prepare_"));
 }
