@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Side-by-side throughput of tidesurf's DEM and LAMMPS 'pair_style granular' on the same
 # settled bed, 1 and 2 cores, runs alternated, best of 3.
-# usage: [ARCH="-march=..."] bench/dem_vs_lammps/run.sh [BED.bin] [STEPS]
+# usage: [ARCH="-march=..."] [CORES="1 2"] bench/dem_vs_lammps/run.sh [BED.bin] [STEPS]
 #   BED.bin defaults to build/dem_bench_bed.bin (made by bench_dem on first use).
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -31,7 +31,7 @@ echo "bed: $N spheres, $CONTACTS contacts, dt = $DT s, k_n = $KN N/m, $steps ste
 best() { sort -g | tail -1; }
 declare -A rate
 for trial in 1 2 3; do
-  for np in 1 2; do
+  for np in ${CORES:-1 2}; do
     # Passive waiting: on a shared (oversubscribed) machine spinning OpenMP threads stall each
     # other at every barrier (measured: 0.2 M vs 6.5 M particle-steps/s with 2 threads).
     r=$(OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive} OMP_NUM_THREADS=$np "$work/dem_tools" run "$bed" "$steps" "$np" | sed 's/.*rate=\([^ ]*\).*/\1/')
@@ -46,6 +46,6 @@ for trial in 1 2 3; do
     echo "trial $trial np=$np: tidesurf $r, LAMMPS $l particle-steps/s ($loop; $cpu)"
   done
 done
-for k in ours_1 lammps_1 ours_2 lammps_2; do
+for np in ${CORES:-1 2}; do for k in ours_$np lammps_$np; do
   echo "best of 3, $k: $(echo ${rate[$k]} | tr ' ' '\n' | best) particle-steps/s"
-done
+done; done
