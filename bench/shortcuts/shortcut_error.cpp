@@ -24,8 +24,13 @@
 //     tilted beds too): a bed built at the stiff contact (other grain positions) never shares
 //     a file with it.
 //   TILT_HOURS, SETTLE_HOURS (defaults 4 and 2): the preparation stages.
-// With any of these three off its default, the case name gains _v<speed>_tilt<h>_settle<h> (and
-// so does the work directory); default runs keep the names run.sh skips finished rows by.
+//   ENCOUNTER_HOURS (default 6): stop the encounter this many hours in. The drive is the same
+//     function of time (its peak stays at 3 h), so a stopped run is the first part of the
+//     whole one, step for step; it costs less where the whole encounter would be integrated
+//     (no skip), e.g. to check a skipped run against the full computation up to and past the
+//     peak. The name gains _stop<h>.
+// With any of the first three off its default, the case name gains _v<speed>_tilt<h>_settle<h>
+// (and so does the work directory); default runs keep the names run.sh skips finished rows by.
 //
 //   shortcut_error VARIANT SLOPE_DEG [RISE_DEG=1.5] [CACHE_DIR=out/bed_cache] [WORK=out/shortcuts/work]
 // VARIANT: full | skip | skip_all | skip_fine | skip_coarse | freeze | tilt_reuse | slab | direct  (or bed: build the cached bed only)
@@ -152,13 +157,16 @@ int main(int argc, char** argv) {
   const std::string seed = std::getenv("SEED") ? std::getenv("SEED") : "1";
   const double speed = env_or("EXPECTED_SPEED", kBedSpeed);
   const double tilt_h = env_or("TILT_HOURS", 4.0), settle_h = env_or("SETTLE_HOURS", 2.0);
-  if (!(speed > 0) || !(tilt_h >= 0) || !(settle_h >= 0)) {
-    std::fprintf(stderr, "EXPECTED_SPEED must be > 0, TILT_HOURS and SETTLE_HOURS >= 0\n");
+  const double stop_h = env_or("ENCOUNTER_HOURS", kWindow / 3600.0);
+  if (!(speed > 0) || !(tilt_h >= 0) || !(settle_h >= 0) || !(stop_h > 0 && stop_h <= kWindow / 3600.0)) {
+    std::fprintf(stderr, "EXPECTED_SPEED must be > 0, TILT_HOURS and SETTLE_HOURS >= 0, ENCOUNTER_HOURS in (0, 6]\n");
     return 2;
   }
+  const double t_end = stop_h * 3600.0;
   // Default runs keep their old names (run.sh skips finished rows by them).
   const bool defaults = speed == kBedSpeed && tilt_h == 4.0 && settle_h == 2.0;
-  const std::string suffix = defaults ? "" : "_v" + num(speed) + "_tilt" + num(tilt_h) + "_settle" + num(settle_h);
+  const std::string suffix = (defaults ? "" : "_v" + num(speed) + "_tilt" + num(tilt_h) + "_settle" + num(settle_h)) +
+                             (t_end < kWindow ? "_stop" + num(stop_h) : "");
   const std::string case_name = variant + "_" + num(slope) + "_" + num(rise) + "_seed" + seed + suffix;
   const std::string work = (argc > 5 ? std::string(argv[5]) : std::string("out/shortcuts/work")) + "/" + variant +
                            "_" + argv[2] + "_" + (argc > 3 ? argv[3] : "1.5") + "_seed" + seed + suffix;
@@ -215,10 +223,10 @@ int main(int argc, char** argv) {
   cb.progress = [&, last = -1](double fraction, const std::string& stage) mutable {
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stage == "encounter" && prep_wall < 0) prep_wall = wall;
-    const int hour = static_cast<int>(fraction * (P.tilt_time + P.settle_time + kWindow) / 3600.0 + 1e-9);
+    const int hour = static_cast<int>(fraction * (P.tilt_time + P.settle_time + t_end) / 3600.0 + 1e-9);
     if (hour != last) {
       std::fprintf(stderr, "%s: %s, %d h of %.1f h simulated, %.0f s wall\n", case_name.c_str(), stage.c_str(), hour,
-                   (P.tilt_time + P.settle_time + kWindow) / 3600.0, wall);
+                   (P.tilt_time + P.settle_time + t_end) / 3600.0, wall);
       last = hour;
     }
   };
@@ -238,7 +246,7 @@ int main(int argc, char** argv) {
                  case_name.c_str(), t / 3600.0, moved, dmax, s.skipped_time());
   };
   cb.log = [&](const std::string& s) { std::fprintf(stderr, "%s: %s\n", case_name.c_str(), s.c_str()); };
-  PatchRun run = run_patch(P, drive(slope, rise), 0.0, kWindow, work, cb);
+  PatchRun run = run_patch(P, drive(slope, rise), 0.0, t_end, work, cb);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const MovedRow& end = run.rows.back();
   write_moved_csv(work + "/moved.csv", run.rows);  // the history, to see when grains moved

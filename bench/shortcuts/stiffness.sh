@@ -10,58 +10,68 @@
 # same places for every stiffness); a shortened preparation alike for all (TILT_HOURS,
 # SETTLE_HOURS: 1 h and 0.5 h, because the stiff full protocol costs ~50 min per run on one
 # core); the 6 h synthetic encounter (slope + RISE as a 30 min Gaussian) with the skip_fine
-# quiescent skip at every stiffness, so the contrast isolates the stiffness. One soft `full`
-# run (no skip) at 38 deg seed 1 checks skip_fine against the full encounter at this
-# preparation.
+# quiescent skip at every stiffness, so the contrast isolates the stiffness as far as the skip
+# does not depend on it (checked: runs without the skip, some stopped early, see below).
 #
-# Env: SPEEDS (default "0.002 0.006 0.02", run in this order: cheapest first), CASES (slope:seed
-# pairs, default "38:1 30:1 38:2 38:3 40.5:1"; in this order within each speed, so a cut-short
-# matrix loses the 38 deg extra seeds and 40.5 deg of the stiff contact first), RISE (1.5),
-# TILT_HOURS (1), SETTLE_HOURS (0.5), STIFF_CASES (cases for 0.02 m/s only; default CASES).
-# Runs one at a time on one core (OMP_NUM_THREADS=1). Rows go to OUT_DIR/stiffness.csv
-# (the 19 columns of shortcut_error); a (case) row already there is not run again (delete it to
-# rerun). Each run's stderr (progress, one line per simulated hour) goes to OUT_DIR/logs/.
-# The table: bench/shortcuts/stiffness_table.py OUT_DIR/stiffness.csv
+# Env: RUNS, the run list, one "variant:speed:slope:seed[:encounter_hours]" entry each, run in
+# this order. The default is what docs/dem.md "Contact stiffness" reports, cheapest first:
+# skip_fine at 0.002 and 0.006 m/s on 38 deg seeds 1-3, 30 deg and 40.5 deg seed 1; the soft
+# full-encounter check at 38 deg; a soft slope scan (41-44 deg seed 1) for the failure angle at
+# this preparation; the soft full check at 40.5 deg; skip_fine at 0.02 m/s on 38, 30 and
+# 40.5 deg seed 1; full-encounter checks of the stiffer runs stopped 3.25 h in (every grain
+# motion of their skip_fine runs was over by 2.85 h; the whole 6 h unskipped at 0.02 m/s would
+# cost ~30 min each); last the stiff 38 deg extra seeds, which did not fit the CPU budget
+# (a matrix cut short loses them first). RISE (1.5), TILT_HOURS (1), SETTLE_HOURS (0.5).
+# Runs one at a time on one core (OMP_NUM_THREADS=1). Rows go to OUT_DIR/stiffness.csv (the 19
+# columns of shortcut_error); a case already there is not run again (delete its row to rerun).
+# Each run's stderr (progress: each simulated hour, and the moved count each encounter hour)
+# goes to OUT_DIR/logs/<case>.log; the per-minute history to OUT_DIR/work/<case>/moved.csv.
+# The tables: bench/shortcuts/stiffness_table.py OUT_DIR/stiffness.csv
 set -euo pipefail
 here="$(cd "$(dirname "$0")/../.." && pwd)"
 out="${1:-$here/out/stiffness}"
-speeds=(${SPEEDS:-0.002 0.006 0.02})
-cases=(${CASES:-38:1 30:1 38:2 38:3 40.5:1})
-stiff_cases=(${STIFF_CASES:-${cases[@]}})
+default_runs="
+  skip_fine:0.002:38:1 skip_fine:0.002:30:1 skip_fine:0.002:38:2 skip_fine:0.002:38:3 skip_fine:0.002:40.5:1
+  full:0.002:38:1
+  skip_fine:0.006:38:1 skip_fine:0.006:30:1 skip_fine:0.006:38:2 skip_fine:0.006:38:3 skip_fine:0.006:40.5:1
+  skip_fine:0.002:41:1 skip_fine:0.002:41.5:1 skip_fine:0.002:42:1 skip_fine:0.002:44:1
+  full:0.002:40.5:1
+  skip_fine:0.02:38:1 skip_fine:0.02:30:1 skip_fine:0.02:40.5:1
+  full:0.02:38:1:3.25 full:0.006:40.5:1:3.25 full:0.02:40.5:1:3.25 full:0.006:30:1:3.25
+  skip_fine:0.02:38:2 skip_fine:0.02:38:3"
+runs=(${RUNS:-$default_runs})
 rise="${RISE:-1.5}"
 export TILT_HOURS="${TILT_HOURS:-1}" SETTLE_HOURS="${SETTLE_HOURS:-0.5}"
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
 mkdir -p "$out/logs" "$out/bed_cache" "$here/build"
 tool="$here/build/shortcut_error"
-echo "compiling $tool (one job)" >&2
-( cd "$here" && g++ -O3 -DNDEBUG -std=c++17 -fopenmp -I. -I/usr/include/eigen3 bench/shortcuts/shortcut_error.cpp \
-    components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,patch_protocol,self_gravity}.cpp \
-    framework/digest.cpp -lz -o "$tool" )
+# The engine from the last commit, not the working tree: other people edit components/ while
+# this runs for an hour or more, and a half-edited file must not end up in some rows and not
+# in others. The commit goes to the log.
+src="$(mktemp -d)"
+trap 'rm -rf "$src"' EXIT
+git -C "$here" archive HEAD components/dem framework | tar -x -C "$src"
+echo "compiling $tool (one job) with components/dem and framework of commit $(git -C "$here" rev-parse --short HEAD)" >&2
+g++ -O3 -DNDEBUG -std=c++17 -fopenmp -I"$src" -I/usr/include/eigen3 "$here/bench/shortcuts/shortcut_error.cpp" \
+    "$src"/components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,patch_protocol,self_gravity}.cpp \
+    "$src"/framework/digest.cpp -lz -o "$tool"
 csv="$out/stiffness.csv"
 [ -f "$csv" ] || echo "case,variant,seed,initial_slope_deg,slope_rise_deg,moved,max_displacement_m,steps,skipped_s,frozen,wall_s,expected_speed_m_s,tilt_h,settle_h,dt_s,k_n,prep_wall_s,bed_steps,encounter_steps" > "$csv"
 # The soft beds of bench/shortcuts/run.sh, if it ran: files are named by the key of everything
 # that determines them, so a copy is the bed a build here would make (builds are deterministic).
 if [ -d "$here/out/shortcuts/bed_cache" ]; then cp -n "$here/out/shortcuts/bed_cache"/bed_*.bed "$out/bed_cache/" 2>/dev/null || true; fi
 
-# The run list: (variant speed slope seed), cheapest stiffness first.
-runs=()
-for v in "${speeds[@]}"; do
-  list=("${cases[@]}")
-  [ "$v" = 0.02 ] && list=("${stiff_cases[@]}")
-  for c in "${list[@]}"; do runs+=("skip_fine $v ${c%%:*} ${c##*:}"); done
-  # The skip_fine check at this preparation: soft contact, 38 deg, seed 1, the full encounter.
-  [ "$v" = 0.002 ] && runs+=("full 0.002 38 1")
-done
 n=${#runs[@]}
 i=0
 start=$(date +%s)
 for r in "${runs[@]}"; do
   i=$((i + 1))
-  read -r variant v slope seed <<< "$r"
-  name="${variant}_${slope}_${rise}_seed${seed}_v${v}_tilt${TILT_HOURS}_settle${SETTLE_HOURS}"
+  IFS=: read -r variant v slope seed stop <<< "$r"
+  # The tool's case name (numbers as %g prints them: write 0.02, not 0.020).
+  name="${variant}_${slope}_${rise}_seed${seed}_v${v}_tilt${TILT_HOURS}_settle${SETTLE_HOURS}${stop:+_stop$stop}"
   if grep -q "^${name}," "$csv"; then echo "[$i/$n] $name: done already" >&2; continue; fi
   echo "[$i/$n] $name: started $(date +%T), $(( $(date +%s) - start )) s into the matrix" >&2
-  if EXPECTED_SPEED=$v SEED=$seed "$tool" "$variant" "$slope" "$rise" "$out/bed_cache" "$out/work" \
+  if EXPECTED_SPEED=$v SEED=$seed ENCOUNTER_HOURS=${stop:-6} "$tool" "$variant" "$slope" "$rise" "$out/bed_cache" "$out/work" \
       >> "$csv" 2> "$out/logs/$name.log"; then
     tail -n 1 "$csv" | cut -d, -f1,6,7,11 | sed 's/^/    -> /; s/,/  moved /; s/,/  max_d /; s/,/ m  wall /; s/$/ s/' >&2
   else
