@@ -206,6 +206,7 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
   std::ostringstream log;
   double sim = 0;
   std::int64_t steps0 = s.steps_taken();
+  double last_rest_ratio = 0;
   for (std::size_t st = 0; st < spec.stage_gravity.size(); ++st) {
     const double g = spec.stage_gravity[st];
     // After the first (falling) stage the bed is nearly static: switch to the final, softer
@@ -233,8 +234,10 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
       if (dt_stage >= spec.stage_min_time && ke < ke_rest) break;
       if (dt_stage >= spec.stage_max_time) break;
     }
+    last_rest_ratio = ke / ke_rest;
     log << "stage " << st << ": g = " << g << " m/s^2, " << s.time() - t0 << " s, KE = " << ke
-        << " J, k_n = " << s.k_n() << " N/m, dt = " << s.dt() << " s\n";
+        << " J (" << last_rest_ratio << "x the rest level" << (ke < ke_rest ? "" : ", NOT at rest: stage_max_time reached")
+        << "), k_n = " << s.k_n() << " N/m, dt = " << s.dt() << " s\n";
     sim += s.time() - t0;
   }
   if (s.k_n() != fin.k_n || s.dt() != fin.dt) s.set_stiffness(fin.k_n, fin.dt);
@@ -247,6 +250,7 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
     report->steps = steps;
     report->column_height = H;
     report->stages = log.str();
+    report->rest_ratio = last_rest_ratio;
   }
   return s;
 }

@@ -55,6 +55,10 @@ struct BedReport {
   std::int64_t steps = 0;
   double column_height = 0;      ///< m, initial column
   std::string stages;            ///< one line per stage: g, time, KE
+  /// KE at the end of the last stage over that stage's rest level (rest_ke M g R_min): <= 1
+  /// when the bed came to rest, > 1 when the stage stopped at stage_max_time still moving.
+  double rest_ratio = 0;
+  bool at_rest() const { return rest_ratio <= 1.0; }
 };
 
 /// Radii (m) from the truncated power law, deterministic from `seed`.

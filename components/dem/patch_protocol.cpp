@@ -191,6 +191,15 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     BedProgressFn bed_progress;
     if (cb.progress) bed_progress = [&cb](const std::string& detail) { cb.progress(0.0, detail); };
     const std::string bed_path = ensure_bed(P, work_dir, &run.bed, cb.log, bed_progress);
+    if (run.bed.steps > 0 && !run.bed.at_rest()) {
+      char m[300];
+      std::snprintf(m, sizeof m,
+                    "warning: the bed did not come to rest (KE %.3g times the rest level when the last settling stage "
+                    "reached its %.0f s limit); the tilt starts from a moving bed",
+                    run.bed.rest_ratio, P.bed.stage_max_time);
+      say(m);
+      run.notes += std::string(m) + "; ";
+    }
     // The tilt and settle of a full-size bed take hours: they checkpoint too (per patch, in
     // work_dir, so patches preparing the same tilted bed at once never share a file).
     const std::string prep_ckpt = work_dir + "/prepare_" + tkey.hex() + ".ckpt";

@@ -170,6 +170,7 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
   bed["depth_m"] = run.bed.depth;
   bed["coordination"] = run.bed.coordination;
   bed["kinetic_energy_J"] = run.bed.kinetic_energy;
+  if (run.bed.steps > 0) bed["rest_ratio"] = run.bed.rest_ratio;  // > 1: settling stopped at its time limit
   bed["note"] = run.bed.steps > 0 ? "built in this run" : "measured on the cached bed (built by an earlier run)";
   j["notes"] = run.notes;
   j["wall_time_s"] = result.wall_s;

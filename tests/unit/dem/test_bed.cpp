@@ -92,6 +92,21 @@ TEST(DemBed, BuildReportsProgressStageByStage) {
   EXPECT_NEAR(static_cast<double>(b.progress.size()), b.rep.simulated_time / 0.25, 3.0);
 }
 
+// A settling stage that hits its time limit says so instead of handing out a moving bed as
+// settled: 0.5 s is far too short for the 120 grains to fall and stop.
+TEST(DemBed, BedStoppedByTheTimeLimitIsReportedAsNotAtRest) {
+  EXPECT_TRUE(small_bed().rep.at_rest()) << small_bed().rep.stages;
+  EXPECT_GT(small_bed().rep.rest_ratio, 0.0);
+  BedSpec spec = SmallBed::specs();
+  spec.stage_min_time = 0.25;
+  spec.stage_max_time = 0.5;
+  BedReport rep;
+  build_bed(SmallBed::params(), spec, 5, &rep);
+  EXPECT_FALSE(rep.at_rest());
+  EXPECT_GT(rep.rest_ratio, 1.0);
+  EXPECT_NE(rep.stages.find("NOT at rest"), std::string::npos) << rep.stages;
+}
+
 // The reduced bed settles to rest with a plausible random packing; the report is
 // self-consistent.
 TEST(DemBed, SmallBedSettles) {
