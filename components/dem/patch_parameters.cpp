@@ -40,8 +40,9 @@ void declare_patch_parameters(ParameterSet& p) {
       .at_least(0);
   p.real("quiescent_skip", "1", "0",
          "Shortcut: while the bed is at rest, skip simulated time until the drive has changed by this fraction of "
-         "|g| (0: off). 1e-4 with rest_acceleration 2e-5 matched full runs near failure; 1e-3 (0.06 deg of tilt) "
-         "set off a false landslide (docs/dem.md).")
+         "|g| (0: off). 1e-4 with rest_acceleration 2e-5 matched full runs near failure at expected_speed 0.002 and "
+         "0.006 m/s but not at 0.02 m/s (38 deg: 11 moved against 2); 1e-3 (0.06 deg of tilt) set off a false "
+         "landslide (docs/dem.md).")
       .range(0, 0.1);
   p.boolean("quiescent_all_stages", "false", "Quiescent skip also in the tilt and settle (faster, but a bed tilted "
             "in jumps ends in a different state; by default they run in full and are shared via tilt_reuse).");
