@@ -25,11 +25,14 @@ void add_params(Digest& d, const DemParams& p) {
   d.add_value(static_cast<std::uint64_t>(p.floor));
 }
 
+// Slope (rad) of a patch-frame acceleration: its angle from the inward normal -z.
+double slope_of(const Vec3& a) { return std::atan2(std::hypot(a.x(), a.y()), -a.z()); }
+
 // Acceleration during the tilt: magnitude |a0|, direction turning in the x-z plane from -z to
 // a0's direction at a constant rate (the initial downslope direction is +x by construction).
 Vec3 tilted(const Vec3& a0, double fraction) {
   const double mag = a0.norm();
-  const double theta = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * std::clamp(fraction, 0.0, 1.0);
+  const double theta = slope_of(a0) * std::clamp(fraction, 0.0, 1.0);
   const double phi = std::atan2(a0.y(), a0.x());
   return mag * Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), -std::cos(theta));
 }
@@ -164,7 +167,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   if (shapes_the_tilt(P)) add_shortcuts(tkey, P);  // keys without shortcuts stay as they were
   Vec3 key_a0 = a0;
   if (P.tilt_reuse_deg > 0) {
-    double slope = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * 180 / M_PI;
+    double slope = slope_of(a0) * 180 / M_PI;
     double q = std::round(slope / P.tilt_reuse_deg) * P.tilt_reuse_deg * M_PI / 180;
     double mag = std::exp(std::round(std::log(a0.norm()) / 0.01) * 0.01);  // 1 % magnitude bins
     key_a0 = mag * Vec3(std::sin(q), 0, -std::cos(q));
@@ -235,8 +238,8 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     if (s.time() < T - 1e-9 * s.dt()) {
       s.set_acceleration([a0, T](double t) { return T > 0 ? tilted(a0, t / T) : a0; });
       char m[200];
-      const double slope = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * 180.0 / constants::pi;
-      std::snprintf(m, sizeof m, "tilting to %.2f deg over %.3g h (k_n = %.4g N/m, dt = %.3g s: %.3g steps)%s", slope,
+      std::snprintf(m, sizeof m, "tilting to %.2f deg over %.3g h (k_n = %.4g N/m, dt = %.3g s: %.3g steps)%s",
+                    slope_of(a0) * 180.0 / M_PI,
                     T / 3600.0, s.k_n(), s.dt(), T / s.dt(), resumed ? ", resumed" : "");
       say(m);
       advance_reporting(s, T, "tilt", checkpoint);

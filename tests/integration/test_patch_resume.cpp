@@ -96,6 +96,17 @@ void expect_same_result(const std::string& unit, const std::string& whole_unit) 
     EXPECT_EQ(field(a, key), field(b, key)) << key;
 }
 
+/// Runs the killed scenario again (it resumes) and compares its unit with the same unit of the
+/// uninterrupted run in the sibling folder "whole".
+void rerun_and_expect_the_uninterrupted_result(const std::string& killed, const std::string& out,
+                                               const std::string& unit) {
+  Result r = run("run " + killed + " --out " + out + " --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::string whole_unit = unit;
+  whole_unit.replace(whole_unit.find("/killed/"), 8, "/whole/");
+  expect_same_result(unit, whole_unit);
+}
+
 }  // namespace
 
 TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
@@ -113,11 +124,7 @@ TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
   ASSERT_FALSE(unit.empty()) << "no encounter checkpoint appeared";
   if (finished) GTEST_SKIP() << "the run finished before the kill landed";
 
-  r = run("run " + killed + " --out " + out + " --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::string whole_unit = unit;
-  whole_unit.replace(whole_unit.find("/killed/"), 8, "/whole/");
-  expect_same_result(unit, whole_unit);
+  rerun_and_expect_the_uninterrupted_result(killed, out, unit);
 }
 
 // The tilt of a full-size bed takes hours, so it checkpoints too: a run killed in the middle of
@@ -142,11 +149,7 @@ TEST(PatchResume, RunKilledInTheTiltResumesThereToTheUninterruptedResult) {
   ASSERT_FALSE(unit.empty()) << "no checkpoint of the tilt appeared";
   if (finished) GTEST_SKIP() << "the run finished before the kill landed";
 
-  r = run("run " + killed + " --out " + out + " --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::string whole_unit = unit;
-  whole_unit.replace(whole_unit.find("/killed/"), 8, "/whole/");
-  expect_same_result(unit, whole_unit);
+  rerun_and_expect_the_uninterrupted_result(killed, out, unit);
   // The preparation checkpoint is gone once the tilted bed exists.
   EXPECT_FALSE(has_checkpoint(unit + "/work", "prepare_"));
 }
