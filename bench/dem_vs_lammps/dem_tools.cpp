@@ -1,8 +1,11 @@
 // Helper for the LAMMPS side-by-side (built by run.sh with g++, not by CMake):
 //   dem_tools export BED.bin OUT.data   writes a LAMMPS atom_style sphere data file and prints
 //                                       the contact constants as shell variables
-//   dem_tools run BED.bin STEPS THREADS  steps the bed under g = 1e-4 m/s^2 and prints the
-//                                       wall time and particle-steps/s
+//   dem_tools run BED.bin STEPS THREADS [as-is]
+//                                       steps the bed under g = 1e-4 m/s^2 and prints the
+//                                       wall time and particle-steps/s; the grains are first
+//                                       renumbered in space (sort_spatially, as build_bed
+//                                       delivers them) unless "as-is" is given
 #include <omp.h>
 
 #include <chrono>
@@ -66,14 +69,17 @@ int main(int argc, char** argv) {
   }
   if (cmd == "run" && argc >= 5) {
     const long steps = std::atol(argv[3]);
+    const bool sorted = !(argc >= 6 && std::string(argv[5]) == "as-is");
+    if (sorted) s.sort_spatially();
     s.set_threads(std::atoi(argv[4]));
     s.step(10);  // warm-up
     const auto t0 = std::chrono::steady_clock::now();
     s.step(steps);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("tidesurf threads=%s steps=%ld wall=%.4f s rate=%.4g particle-steps/s contacts=%zu\n",
-                argv[4], steps, sec, static_cast<double>(s.size()) * steps / sec,
-                s.contact_count());
+    std::printf("tidesurf threads=%s order=%s steps=%ld wall=%.4f s rate=%.4g particle-steps/s "
+                "contacts=%zu\n",
+                argv[4], sorted ? "sorted" : "as-is", steps, sec,
+                static_cast<double>(s.size()) * steps / sec, s.contact_count());
     return 0;
   }
   std::fprintf(stderr, "dem_tools: unknown command %s\n", cmd.c_str());

@@ -1,8 +1,12 @@
 #!/usr/bin/env bash
 # Side-by-side throughput of tidesurf's DEM and LAMMPS 'pair_style granular' on the same
 # settled bed, 1 and 2 cores, runs alternated, best of 3.
-# usage: [ARCH="-march=..."] [CORES="1 2"] bench/dem_vs_lammps/run.sh [BED.bin] [STEPS]
-#   BED.bin defaults to build/dem_bench_bed.bin (made by bench_dem on first use).
+# usage: [ARCH="-march=..."] [CORES="1 2"] [ORDER=as-is] bench/dem_vs_lammps/run.sh [BED.bin] [STEPS]
+#   BED.bin defaults to build/dem_bench_bed.bin (made by bench_dem on first use). Use a poured
+#   bed (one dem.patch built: out/bed_cache/bed_<key>.bed) for numbers that hold for real runs:
+#   the documented bench bed is 9 identical tiles, whose repetition the branch predictor
+#   learns (docs/performance.md). Our grains are renumbered in space first, as build_bed
+#   delivers them (ORDER=as-is keeps the file's order); LAMMPS sorts its atoms itself.
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
@@ -32,9 +36,11 @@ best() { sort -g | tail -1; }
 declare -A rate
 for trial in 1 2 3; do
   for np in ${CORES:-1 2}; do
-    # Passive waiting: on a shared (oversubscribed) machine spinning OpenMP threads stall each
+    # libgomp's default waiting (spin a while, then sleep), as tidesurf runs for users: on
+    # the idle machine 1.72x on 2 threads, against 1.50x with OMP_WAIT_POLICY=passive. On an
+    # oversubscribed machine set OMP_WAIT_POLICY=passive: spinning threads then stall each
     # other at every barrier (measured: 0.2 M vs 6.5 M particle-steps/s with 2 threads).
-    r=$(OMP_WAIT_POLICY=${OMP_WAIT_POLICY:-passive} OMP_NUM_THREADS=$np "$work/dem_tools" run "$bed" "$steps" "$np" | sed 's/.*rate=\([^ ]*\).*/\1/')
+    r=$(OMP_NUM_THREADS=$np "$work/dem_tools" run "$bed" "$steps" "$np" "${ORDER:-sorted}" | sed 's/.*rate=\([^ ]*\).*/\1/')
     rate[ours_$np]="${rate[ours_$np]:-} $r"
     (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$np" \
        lmp -in in.granular -log "$work/lammps_$np.log" -screen none >/dev/null)

@@ -196,6 +196,9 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
       std::max(params.expected_speed, std::sqrt(2.0 * spec.stage_gravity.front() * H));
   build.max_overlap_fraction = spec.settle_overlap_fraction;
   DemSystem s(build, radii, pos, rho);
+  // Poured grains are in random order in memory; sorted in space, a grain's partners are
+  // near it in the arrays too (cheaper steps while settling, and again once settled below).
+  s.sort_spatially();
   // The final stiffness (what the caller asked for), applied once the fall is over.
   const ContactConstants fin = derive_constants(params, s.constants().r_min,
                                                 s.constants().r_max, s.constants().m_min,
@@ -242,6 +245,7 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
   }
   if (s.k_n() != fin.k_n || s.dt() != fin.dt) s.set_stiffness(fin.k_n, fin.dt);
   const std::int64_t steps = s.steps_taken() - steps0;
+  s.sort_spatially();  // grains moved while settling: renumber them once more for the runs
   s.reset_clock(0.0);
   s.mark_reference();
   if (report) {

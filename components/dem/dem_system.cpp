@@ -176,6 +176,114 @@ void DemSystem::rebuild() {
   if (!sgx_.empty()) update_self_gravity(p_);  // p_ is at the rebuild positions now
 }
 
+namespace {
+/// Interleaves the low 16 bits of x and y (Morton order of a 2-D grid).
+std::uint32_t morton2(std::uint32_t x, std::uint32_t y) {
+  auto spread = [](std::uint32_t v) {
+    v &= 0xffff;
+    v = (v | (v << 8)) & 0x00ff00ff;
+    v = (v | (v << 4)) & 0x0f0f0f0f;
+    v = (v | (v << 2)) & 0x33333333;
+    v = (v | (v << 1)) & 0x55555555;
+    return v;
+  };
+  return spread(x) | (spread(y) << 1);
+}
+
+template <class T>
+void permute(std::vector<T>& v, const std::vector<std::size_t>& perm) {
+  if (v.size() != perm.size()) return;  // optional arrays (empty when unused)
+  std::vector<T> old = v;
+  for (std::size_t k = 0; k < perm.size(); ++k) v[k] = old[perm[k]];
+}
+}  // namespace
+
+std::vector<std::size_t> DemSystem::sort_spatially() {
+  const std::size_t n = size();
+  double rmax = 0;
+  for (std::size_t k = 0; k < n; ++k) rmax = std::max(rmax, p_.radius[k]);
+  // Columns one grain diameter wide: a grain's partners are in its own and the 8 adjacent
+  // columns, which the Morton curve keeps mostly within a few columns' worth of indices.
+  const double cell = 2.0 * rmax;
+  const double Lx = params_.Lx, Ly = params_.Ly;
+  std::vector<std::uint32_t> column(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double x = p_.x[k] - Lx * std::floor(p_.x[k] / Lx);
+    const double y = p_.y[k] - Ly * std::floor(p_.y[k] / Ly);
+    column[k] = morton2(static_cast<std::uint32_t>(x / cell), static_cast<std::uint32_t>(y / cell));
+  }
+  std::vector<std::size_t> perm(n);
+  for (std::size_t k = 0; k < n; ++k) perm[k] = k;
+  std::stable_sort(perm.begin(), perm.end(), [&](std::size_t a, std::size_t b) {
+    if (column[a] != column[b]) return column[a] < column[b];
+    return p_.z[a] < p_.z[b];
+  });
+  reorder(perm);
+  return perm;
+}
+
+void DemSystem::reorder(const std::vector<std::size_t>& perm) {
+  const std::size_t n = size();
+  std::vector<std::size_t> inv(n, n);
+  if (perm.size() == n)
+    for (std::size_t k = 0; k < n; ++k)
+      if (perm[k] < n) inv[perm[k]] = k;
+  for (std::size_t k = 0; k < n; ++k)
+    if (inv[k] == n)
+      throw std::invalid_argument("DemSystem::reorder: not a permutation of the " +
+                                  std::to_string(n) + " particles");
+
+  // The touching pairs in the new numbering (i < j again: swapping the roles of i and j
+  // reverses n and the relative motion, so the tangential and rolling springs change sign;
+  // the twisting angle, about n of the relative spin, does not).
+  struct Remapped {
+    PairList::Pair pair;
+    ContactHistory h;
+  };
+  std::vector<Remapped> kept;
+  for (std::size_t q = 0; q < pairs_.size(); ++q) {
+    if (!pairs_.touching[q]) continue;
+    PairList::Pair pr = pairs_.pairs[q];
+    ContactHistory h = pairs_.history[q];
+    pr.i = static_cast<std::int32_t>(inv[static_cast<std::size_t>(pr.i)]);
+    pr.j = static_cast<std::int32_t>(inv[static_cast<std::size_t>(pr.j)]);
+    if (pr.i > pr.j) {
+      std::swap(pr.i, pr.j);
+      pr.sx = -pr.sx;
+      pr.sy = -pr.sy;
+      for (int a = 0; a < 3; ++a) {
+        h.s[a] = -h.s[a];
+        h.r[a] = -h.r[a];
+      }
+    }
+    kept.push_back({pr, h});
+  }
+  std::sort(kept.begin(), kept.end(), [](const Remapped& a, const Remapped& b) {
+    return a.pair.i != b.pair.i ? a.pair.i < b.pair.i : a.pair.j < b.pair.j;
+  });
+  PairList remapped;
+  for (const Remapped& r : kept) {
+    remapped.pairs.push_back(r.pair);
+    remapped.history.push_back(r.h);
+    remapped.touching.push_back(1);
+  }
+  remapped.index(n);
+
+  for (auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.fx,
+                  &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz, &p_.radius, &p_.mass, &p_.inertia,
+                  &pvx_, &pvy_, &pvz_, &pwx_, &pwy_, &pwz_, &xref_, &yref_, &zref_, &ux0_,
+                  &uy0_, &uz0_, &sgx_, &sgy_, &sgz_})
+    permute(*v, perm);
+  permute(p_.ix, perm);
+  permute(p_.iy, perm);
+  permute(p_.lofted, perm);
+  permute(p_.frozen, perm);
+  permute(floor_hist_, perm);
+  permute(floor_touch_, perm);
+  pairs_ = std::move(remapped);
+  rebuild();  // the full neighbour list, carrying the remapped histories over
+}
+
 void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
   const KernelConstants kc = kernel_constants(params_, c_, spring_dt);
   const long np = static_cast<long>(pairs_.size());
@@ -200,22 +308,43 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
   const double* sgx = sg ? sgx_.data() : nullptr;
   const double* sgy = sg ? sgy_.data() : nullptr;
   const double* sgz = sg ? sgz_.data() : nullptr;
-  double maxov = 0;
-#pragma omp parallel num_threads(threads())
+  const int nthreads = threads();
+  overlapping_.resize(static_cast<std::size_t>(np));
+  std::int32_t* active = overlapping_.data();
+  std::vector<double> maxov_of(static_cast<std::size_t>(nthreads), 0.0);
+#pragma omp parallel num_threads(nthreads)
   {
-#pragma omp for schedule(static) reduction(max : maxov)
-    for (long q = 0; q < np; ++q) {
+    // Each thread takes a fixed contiguous share of the pairs (any split gives the same
+    // per-pair results, so the thread count still does not matter).
+    const long tid = omp_get_thread_num(), nth = omp_get_num_threads();
+    const long q0 = np * tid / nth, q1 = np * (tid + 1) / nth;
+    double maxov = 0;
+    // Pass 1: which listed pairs overlap now. About 40 % of the listed pairs do not, in a
+    // pattern the branch predictor cannot learn on a poured bed; compacting the overlapping
+    // ones without a branch keeps the contact kernel below free of that coin toss (measured
+    // in docs/performance.md). A pair that stopped touching (rare) loses its history, and its
+    // result slot is zeroed so the accumulation can add every listed pair unconditionally.
+    long na = q0;
+    for (long q = q0; q < q1; ++q) {
+      const int i = pr[q].i, j = pr[q].j;
+      const double dx = x[j] + pr[q].sx - x[i], dy = y[j] + pr[q].sy - y[i], dz = z[j] - z[i];
+      const double sumR = R[i] + R[j];
+      const bool overlaps = dx * dx + dy * dy + dz * dz < sumR * sumR;
+      if (!overlaps & (touch[q] != 0)) {
+        hist[q] = ContactHistory{{0, 0, 0}, {0, 0, 0}, 0};
+        res[q] = PairList::Result{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        touch[q] = 0;
+      }
+      active[na] = static_cast<std::int32_t>(q);
+      na += overlaps;
+    }
+    // Pass 2: the contact law for the overlapping pairs.
+    for (long a = q0; a < na; ++a) {
+      const long q = active[a];
       const int i = pr[q].i, j = pr[q].j;
       const double d[3] = {x[j] + pr[q].sx - x[i], y[j] + pr[q].sy - y[i], z[j] - z[i]};
       const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       const double sumR = R[i] + R[j];
-      if (r2 >= sumR * sumR) {
-        if (touch[q]) {
-          hist[q] = ContactHistory{{0, 0, 0}, {0, 0, 0}, 0};
-          touch[q] = 0;
-        }
-        continue;
-      }
       const double dist = std::sqrt(r2);
       const double inv = 1.0 / dist;
       const double nrm[3] = {d[0] * inv, d[1] * inv, d[2] * inv};
@@ -241,8 +370,10 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
       touch[q] = 1;
       maxov = std::max(maxov, ov / std::min(R[i], R[j]));
     }
+#pragma omp barrier
     // Accumulate per particle in pair order (rows, then columns): fixed summation order.
-#pragma omp for schedule(static) reduction(max : maxov)
+    // Pairs not touching hold zero results (adding +0.0 changes no sum).
+#pragma omp for schedule(static)
     for (long b = 0; b < nb; ++b) {
       const long kend = std::min(n, (b + 1) * kBlock);
       for (long k = b * kBlock; k < kend; ++k) {
@@ -252,7 +383,6 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
           continue;
         }
         for (std::size_t q = pairs_.row_start[k]; q < pairs_.row_start[k + 1]; ++q) {
-          if (!touch[q]) continue;
           for (int a = 0; a < 3; ++a) {
             F[a] += res[q].f[a];
             T[a] += res[q].ti[a];
@@ -260,7 +390,6 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
         }
         for (std::size_t c = pairs_.col_start[k]; c < pairs_.col_start[k + 1]; ++c) {
           const std::size_t q = pairs_.col_pairs[c];
-          if (!touch[q]) continue;
           for (int a = 0; a < 3; ++a) {
             F[a] -= res[q].f[a];
             T[a] += res[q].tj[a];
@@ -303,8 +432,9 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
         }
       }
     }
+    maxov_of[static_cast<std::size_t>(tid)] = std::max(maxov_of[static_cast<std::size_t>(tid)], maxov);
   }
-  max_overlap_ = maxov;
+  max_overlap_ = *std::max_element(maxov_of.begin(), maxov_of.end());
 }
 
 void DemSystem::step(long n) {

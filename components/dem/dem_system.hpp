@@ -99,6 +99,17 @@ class DemSystem {
   void set_self_gravity(const SelfGravityOptions& options);
   /// The extra acceleration of grain i (m/s^2), zero without self-gravity.
   Vec3 self_gravity(std::size_t i) const;
+  /// Renumbers the particles so that neighbours in space are neighbours in memory (columns
+  /// of the neighbour grid in Morton order, bottom to top within a column): the contact loop
+  /// then finds a partner's data in cache. A bed built by pouring has its grains in random
+  /// order, which costs ~1.5x per step (docs/performance.md). The physical state, contact
+  /// histories included, is unchanged; only the summation order of the forces changes, so
+  /// the trajectory departs from the unsorted one at rounding level. Returns perm with
+  /// new index k = old index perm[k].
+  std::vector<std::size_t> sort_spatially();
+  /// Renumbers the particles: new index k is old index perm[k] (state and histories kept).
+  /// Throws std::invalid_argument when perm is not a permutation of 0..size()-1.
+  void reorder(const std::vector<std::size_t>& perm);
 
   // ---- state ----
   std::size_t size() const { return p_.size(); }
@@ -205,6 +216,7 @@ class DemSystem {
   bool rests(const RestState& r) const;
   double skipped_time_ = 0;
   std::vector<double> scratch_;  // per-block momentum partial sums of a step
+  std::vector<std::int32_t> overlapping_;  // compute_forces: indices of the overlapping pairs
 };
 
 }  // namespace tidesurf::dem

@@ -108,6 +108,9 @@ std::string bed_key(const PatchProtocol& p) {
     d.add_value(v);
   for (double g : b.stage_gravity) d.add_value(g);
   d.add_value(p.seed);
+  // Revision of build_bed's recipe: 2 = grains sorted in space (sort_spatially). Beds cached
+  // by an earlier revision are other (valid) beds for the same inputs, so they get another key.
+  d.add_value(std::uint64_t{2});
   return d.hex();
 }
 

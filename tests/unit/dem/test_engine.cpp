@@ -1,5 +1,5 @@
 // Engine properties: periodic boundaries, thread-count independence, bitwise checkpoint
-// resume, safety stops, lofting, bed-file errors.
+// resume, renumbering in space, safety stops, lofting, bed-file errors.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -85,6 +85,71 @@ TEST(DemEngine, CheckpointResumeIsBitIdentical) {
   ASSERT_GT(straight.contact_count(), 60u);
   expect_identical(straight, resumed);
   std::remove(path.c_str());
+}
+
+/// Mean index distance |i - j| over the touching pairs (how far apart partners are in memory).
+double mean_partner_distance(const DemSystem& s) {
+  double sum = 0;
+  long count = 0;
+  for (std::size_t i = 0; i < s.size(); ++i)
+    for (std::size_t j = i + 1; j < s.size(); ++j)
+      if (s.contact_history(i, j)) {
+        sum += static_cast<double>(j - i);
+        ++count;
+      }
+  return count ? sum / static_cast<double>(count) : 0.0;
+}
+
+TEST(DemEngine, SortingInSpaceKeepsTheStateAndBringsPartnersTogether) {
+  DemSystem before = falling_column();
+  before.step(14500);  // landed: lasting contacts with tangential, rolling, twisting history
+  DemSystem sorted = before;
+  const std::vector<std::size_t> perm = sorted.sort_spatially();
+  ASSERT_EQ(perm.size(), before.size());
+  std::vector<std::size_t> inv(perm.size());
+  for (std::size_t k = 0; k < perm.size(); ++k) inv[perm[k]] = k;
+  // The same grains, exactly: positions, motion, floor and pair histories. A pair whose two
+  // grains swap order sees n and the relative motion reversed, so its tangential and
+  // rolling springs change sign; the twisting angle (about n, of the relative spin) does not.
+  for (std::size_t k = 0; k < perm.size(); ++k) {
+    const std::size_t o = perm[k];
+    ASSERT_EQ(sorted.unwrapped_position(k), before.unwrapped_position(o)) << k;
+    ASSERT_EQ(sorted.velocity(k), before.velocity(o));
+    ASSERT_EQ(sorted.spin(k), before.spin(o));
+    ASSERT_EQ(sorted.radius(k), before.radius(o));
+    ASSERT_EQ(std::memcmp(&sorted.floor_history(k), &before.floor_history(o), sizeof(ContactHistory)), 0);
+  }
+  ASSERT_EQ(sorted.contact_count(), before.contact_count());
+  ASSERT_GT(before.contact_count(), 60u);
+  for (std::size_t i = 0; i < before.size(); ++i)
+    for (std::size_t j = i + 1; j < before.size(); ++j) {
+      const ContactHistory* h = before.contact_history(i, j);
+      if (!h) continue;
+      const ContactHistory* g = sorted.contact_history(inv[i], inv[j]);
+      ASSERT_NE(g, nullptr) << "pair " << i << ", " << j << " lost its contact";
+      const double sign = inv[i] < inv[j] ? 1.0 : -1.0;
+      for (int a = 0; a < 3; ++a) {
+        EXPECT_EQ(g->s[a], sign * h->s[a]);
+        EXPECT_EQ(g->r[a], sign * h->r[a]);
+      }
+      EXPECT_EQ(g->q, h->q);
+    }
+  // Partners are near each other in memory now (random order: ~n/3 apart).
+  EXPECT_LT(mean_partner_distance(sorted), mean_partner_distance(before) / 3.0);
+  // The dynamics go on as before; only the order of the force sums differs (rounding).
+  before.step(50);
+  sorted.step(50);
+  double worst = 0;
+  for (std::size_t k = 0; k < perm.size(); ++k)
+    worst = std::max(worst, (sorted.unwrapped_position(k) - before.unwrapped_position(perm[k])).norm());
+  EXPECT_LT(worst, 1e-12) << "m after 50 steps";
+}
+
+TEST(DemEngine, ReorderRejectsWhatIsNotAPermutation) {
+  DemSystem s = falling_column(50);
+  std::vector<std::size_t> bad(50, 0);
+  EXPECT_THROW(s.reorder(bad), std::invalid_argument);
+  EXPECT_THROW(s.reorder(std::vector<std::size_t>(49, 0)), std::invalid_argument);
 }
 
 TEST(DemEngine, BedFileErrorsAreClear) {
