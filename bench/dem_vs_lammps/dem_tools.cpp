@@ -6,10 +6,23 @@
 //                                       wall time and particle-steps/s; the grains are first
 //                                       renumbered in space (sort_spatially, as build_bed
 //                                       delivers them) unless "as-is" is given
+//   dem_tools orders BED.bin STEPS TRIALS [TILE]
+//                                       one thread, the same bed in several particle orders,
+//                                       alternated, median and best of TRIALS: the file's order,
+//                                       a random shuffle, sorted in space, and with TILE (the
+//                                       size of the bed's identical tiles: 794 for the tiled
+//                                       bench bed) the same shuffle in every tile and another
+//                                       shuffle in each. Why the tiled bench bed runs faster
+//                                       than a poured one (docs/performance.md).
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <map>
+#include <numeric>
+#include <random>
+#include <vector>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -20,9 +33,43 @@
 using namespace tidesurf;
 using namespace tidesurf::dem;
 
+namespace {
+double rate_of(DemSystem s, long steps) {
+  s.set_acceleration([](double) { return Vec3(0, 0, -1e-4); });
+  s.set_threads(1);
+  s.step(100);  // warm-up
+  const auto t0 = std::chrono::steady_clock::now();
+  s.step(steps);
+  const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return static_cast<double>(s.size()) * static_cast<double>(steps) / sec;
+}
+
+/// new index k = old index perm[k]: a random shuffle, within tiles of `tile` particles when
+/// tile > 0 (the same shuffle in every tile when `alike`).
+std::vector<std::size_t> shuffled(std::size_t n, std::size_t tile, bool alike) {
+  std::vector<std::size_t> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  std::mt19937_64 rng(7);
+  if (tile == 0) {
+    std::shuffle(perm.begin(), perm.end(), rng);
+    return perm;
+  }
+  std::vector<std::size_t> local(tile);
+  std::iota(local.begin(), local.end(), 0);
+  std::shuffle(local.begin(), local.end(), rng);
+  for (std::size_t b = 0; b + tile <= n; b += tile) {
+    if (!alike) std::shuffle(local.begin(), local.end(), rng);
+    for (std::size_t k = 0; k < tile; ++k) perm[b + k] = b + local[k];
+  }
+  return perm;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
   if (argc < 4) {
-    std::fprintf(stderr, "usage: dem_tools export BED OUT.data | run BED STEPS THREADS\n");
+    std::fprintf(stderr,
+                 "usage: dem_tools export BED OUT.data | run BED STEPS THREADS [as-is] | "
+                 "orders BED STEPS TRIALS [TILE]\n");
     return 2;
   }
   const std::string cmd = argv[1];
@@ -80,6 +127,37 @@ int main(int argc, char** argv) {
                 "contacts=%zu\n",
                 argv[4], sorted ? "sorted" : "as-is", steps, sec,
                 static_cast<double>(s.size()) * steps / sec, s.contact_count());
+    return 0;
+  }
+  if (cmd == "orders" && argc >= 5) {
+    const long steps = std::atol(argv[3]);
+    const int trials = std::atoi(argv[4]);
+    const std::size_t tile = argc >= 6 ? static_cast<std::size_t>(std::atol(argv[5])) : 0;
+    std::vector<std::pair<std::string, DemSystem>> beds;
+    beds.emplace_back("file order", s);
+    DemSystem b = s;
+    b.reorder(shuffled(s.size(), 0, false));
+    beds.emplace_back("random shuffle", b);
+    b = s;
+    b.sort_spatially();
+    beds.emplace_back("sorted in space", b);
+    if (tile > 0) {
+      b = s;
+      b.reorder(shuffled(s.size(), tile, true));
+      beds.emplace_back("same shuffle in every tile", b);
+      b = s;
+      b.reorder(shuffled(s.size(), tile, false));
+      beds.emplace_back("own shuffle in each tile", b);
+    }
+    std::map<std::string, std::vector<double>> rates;
+    for (int t = 0; t < trials; ++t)
+      for (const auto& [name, bed] : beds) rates[name].push_back(rate_of(bed, steps));
+    for (const auto& [name, bed] : beds) {
+      std::vector<double>& r = rates[name];
+      std::sort(r.begin(), r.end());
+      std::printf("%-28s median %.3g  best %.3g particle-steps/s (%d trials of %ld steps)\n",
+                  name.c_str(), r[r.size() / 2], r.back(), trials, steps);
+    }
     return 0;
   }
   std::fprintf(stderr, "dem_tools: unknown command %s\n", cmd.c_str());
