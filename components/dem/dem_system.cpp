@@ -312,12 +312,16 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
   overlapping_.resize(static_cast<std::size_t>(np));
   std::int32_t* active = overlapping_.data();
   std::vector<double> maxov_of(static_cast<std::size_t>(nthreads), 0.0);
+  row_sum_.resize(6 * static_cast<std::size_t>(n));
+  double* row_sum = row_sum_.data();
+  const std::size_t* row_start = pairs_.row_start.data();
 #pragma omp parallel num_threads(nthreads)
   {
-    // Each thread takes a fixed contiguous share of the pairs (any split gives the same
-    // per-pair results, so the thread count still does not matter).
+    // Each thread takes the pairs (rows) of a fixed contiguous share of the particles, so a
+    // particle's own rows are summed by one thread, in pair order, whatever the thread count.
     const long tid = omp_get_thread_num(), nth = omp_get_num_threads();
-    const long q0 = np * tid / nth, q1 = np * (tid + 1) / nth;
+    const long k0 = n * tid / nth, k1 = n * (tid + 1) / nth;
+    const long q0 = static_cast<long>(row_start[k0]), q1 = static_cast<long>(row_start[k1]);
     double maxov = 0;
     // Pass 1: which listed pairs overlap now. About 40 % of the listed pairs do not, in a
     // pattern the branch predictor cannot learn on a poured bed; compacting the overlapping
@@ -332,16 +336,30 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
       const bool overlaps = dx * dx + dy * dy + dz * dz < sumR * sumR;
       if (!overlaps & (touch[q] != 0)) {
         hist[q] = ContactHistory{{0, 0, 0}, {0, 0, 0}, 0};
-        res[q] = PairList::Result{{0, 0, 0}, {0, 0, 0}, {0, 0, 0}};
+        res[q] = PairList::Result{{0, 0, 0}, {0, 0, 0}};
         touch[q] = 0;
       }
       active[na] = static_cast<std::int32_t>(q);
       na += overlaps;
     }
-    // Pass 2: the contact law for the overlapping pairs.
+    // Pass 2: the contact law for the overlapping pairs. Particle i's force and torque from
+    // its rows are summed here, in pair order from zero (what the accumulation below did
+    // before, so the sums are the same bits); j's share goes through the result slot.
+    for (long k = k0; k < k1; ++k)
+      for (int c = 0; c < 6; ++c) row_sum[6 * k + c] = 0.0;
+    long cur = na > q0 ? pr[active[q0]].i : -1;
+    double Fi[3] = {0, 0, 0}, Ti[3] = {0, 0, 0};
     for (long a = q0; a < na; ++a) {
       const long q = active[a];
       const int i = pr[q].i, j = pr[q].j;
+      if (i != cur) {
+        for (int c = 0; c < 3; ++c) {
+          row_sum[6 * cur + c] = Fi[c];
+          row_sum[6 * cur + 3 + c] = Ti[c];
+          Fi[c] = Ti[c] = 0.0;
+        }
+        cur = i;
+      }
       const double d[3] = {x[j] + pr[q].sx - x[i], y[j] + pr[q].sy - y[i], z[j] - z[i]};
       const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
       const double sumR = R[i] + R[j];
@@ -360,34 +378,39 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
       contact_kernel(kc, nrm, ov, vrel, wrel, pr[q].sqrt_mu, pr[q].rr, edges, touch[q] != 0,
                      hist[q], F, M);
       PairList::Result& o = res[q];
+      double ti[3];
       for (int a = 0; a < 3; ++a) {
         o.f[a] = F[a];
-        o.ti[a] = M[a];
+        ti[a] = M[a];
         o.tj[a] = -M[a];
       }
-      cross_add(nrm, F, R[i], o.ti);  // (R_i n) x F
+      cross_add(nrm, F, R[i], ti);    // (R_i n) x F
       cross_add(nrm, F, R[j], o.tj);  // (-R_j n) x (-F)
+      for (int a = 0; a < 3; ++a) {
+        Fi[a] += F[a];
+        Ti[a] += ti[a];
+      }
       touch[q] = 1;
       maxov = std::max(maxov, ov / std::min(R[i], R[j]));
     }
+    if (cur >= 0)
+      for (int c = 0; c < 3; ++c) {
+        row_sum[6 * cur + c] = Fi[c];
+        row_sum[6 * cur + 3 + c] = Ti[c];
+      }
 #pragma omp barrier
-    // Accumulate per particle in pair order (rows, then columns): fixed summation order.
-    // Pairs not touching hold zero results (adding +0.0 changes no sum).
+    // Accumulate per particle in pair order (its rows' sum, then its columns): fixed
+    // summation order. Pairs not touching hold zero results (adding +0.0 changes no sum).
 #pragma omp for schedule(static)
     for (long b = 0; b < nb; ++b) {
       const long kend = std::min(n, (b + 1) * kBlock);
       for (long k = b * kBlock; k < kend; ++k) {
-        double F[3] = {0, 0, 0}, T[3] = {0, 0, 0};
         if (p_.lofted[k] || p_.frozen[k]) {  // fixed: their forces move nothing
           p_.fx[k] = p_.fy[k] = p_.fz[k] = p_.tx[k] = p_.ty[k] = p_.tz[k] = 0;
           continue;
         }
-        for (std::size_t q = pairs_.row_start[k]; q < pairs_.row_start[k + 1]; ++q) {
-          for (int a = 0; a < 3; ++a) {
-            F[a] += res[q].f[a];
-            T[a] += res[q].ti[a];
-          }
-        }
+        double F[3] = {row_sum[6 * k], row_sum[6 * k + 1], row_sum[6 * k + 2]};
+        double T[3] = {row_sum[6 * k + 3], row_sum[6 * k + 4], row_sum[6 * k + 5]};
         for (std::size_t c = pairs_.col_start[k]; c < pairs_.col_start[k + 1]; ++c) {
           const std::size_t q = pairs_.col_pairs[c];
           for (int a = 0; a < 3; ++a) {

@@ -217,6 +217,7 @@ class DemSystem {
   double skipped_time_ = 0;
   std::vector<double> scratch_;  // per-block momentum partial sums of a step
   std::vector<std::int32_t> overlapping_;  // compute_forces: indices of the overlapping pairs
+  std::vector<double> row_sum_;  // compute_forces: 6 per particle, force and torque of its rows
 };
 
 }  // namespace tidesurf::dem

@@ -20,11 +20,10 @@ struct PairList {
     double sqrt_mu;     ///< sqrt(kg), sqrt of the reduced mass (dashpots), cached per pair
     double rr;          ///< m, R_i R_j / (R_i + R_j) (rolling/twisting lever), cached
   };
-  /// Per-pair force results of the last evaluation (written by one pair, read by two
-  /// particles in a fixed order).
+  /// Per-pair results of the last evaluation that particle j reads (particle i's share is
+  /// summed as the pair is evaluated: the pairs are sorted by i).
   struct Result {
     double f[3];   ///< N, force on i (j gets -f)
-    double ti[3];  ///< N m, torque on i
     double tj[3];  ///< N m, torque on j
   };
   std::vector<Pair> pairs;
