@@ -76,11 +76,13 @@ DemSystem::DemSystem(const DemParams& params, const std::vector<double>& radii,
   initialize_forces();
 }
 
+int DemSystem::default_max_threads() { return omp_get_max_threads(); }
+
 int DemSystem::threads() const {
   if (threads_ > 0) return threads_;
   // Small systems: thread start-up and barriers cost more than the work (and spin badly on a
   // loaded machine). Results are the same either way.
-  return size() < 2048 ? 1 : omp_get_max_threads();
+  return size() < 2048 ? 1 : tuner_.threads();
 }
 
 void DemSystem::initialize_forces() {
@@ -537,6 +539,7 @@ void DemSystem::step_once() {
   g_last_ = g;
   if (max_overlap_ > params_.overlap_stop_fraction) overlap_failure();
   if (nstep_ % params_.energy_check_interval == 0) check_energy();
+  if (threads_ == 0 && size() >= 2048) tuner_.step_done();
 }
 
 void DemSystem::overlap_failure() const {

@@ -18,6 +18,7 @@
 #include "components/dem/neighbor_list.hpp"
 #include "components/dem/particles.hpp"
 #include "components/dem/self_gravity.hpp"
+#include "components/dem/thread_tuner.hpp"
 #include "framework/math.hpp"
 
 namespace tidesurf::dem {
@@ -81,9 +82,16 @@ class DemSystem {
   /// Restarts the clock at t0 (e.g. 0 after bed building); the state is unchanged and the
   /// acceleration is re-evaluated at t0.
   void reset_clock(double t0);
-  /// OpenMP threads used by this system (0 = OpenMP default, or 1 below 2048 particles).
-  /// Results do not depend on it.
+  /// OpenMP threads used by this system. 0 (the default) = automatic: 1 below 2048
+  /// particles, else one or all of OpenMP's threads, whichever ThreadTuner measures faster
+  /// as the run goes (two threads on a machine where another job holds a core run ~30x
+  /// slower than one). Results do not depend on it, bit for bit.
   void set_threads(int n) { threads_ = n; }
+  /// Threads the next step will use.
+  int threads_in_use() const { return threads(); }
+  /// Replaces the automatic mode's tuner (tests give it a fake clock).
+  void set_thread_tuner(const ThreadTuner& t) { tuner_ = t; }
+  const ThreadTuner& thread_tuner() const { return tuner_; }
   /// Enables (wake_change > 0) or disables the quiescent-skip shortcut of advance_to().
   /// Throws std::invalid_argument for inconsistent options. Not stored in files.
   void set_quiescent_skip(const QuiescentSkip& q);
@@ -207,6 +215,8 @@ class DemSystem {
   double work_ = 0;        // external work since the reference
   double work_abs_ = 0;    // sum of |work increments|, the energy scale of the check
   int threads_ = 0;
+  static int default_max_threads();
+  ThreadTuner tuner_{default_max_threads()};
   QuiescentSkip quiet_;
   SelfGravityOptions self_gravity_;
   std::vector<double> sgx_, sgy_, sgz_;  // extra acceleration per grain (empty: none)

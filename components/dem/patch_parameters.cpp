@@ -58,7 +58,7 @@ void declare_patch_parameters(ParameterSet& p) {
            "Patch self-gravity beyond the tape's (which holds the layer's mean pull at the surface): slab = "
            "4 pi G sigma_above upward, direct = pairwise sum + far field (O(N^2), at each neighbour rebuild).");
   p.path("cache_dir", "", "Folder of cached beds and tilted beds (default: DIR/bed_cache).").optional_value();
-  p.integer("threads", "0", "Threads of one patch (0: all; results do not depend on it).").at_least(0);
+  p.integer("threads", "0", "Threads of one patch (0: automatic, one or all, whichever is measured faster as the run goes: two threads run ~30x slower than one while another job holds a core; results do not depend on it).").at_least(0);
 }
 
 dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& out_dir) {
