@@ -179,18 +179,22 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   const std::string cache = P.cache_dir.empty() ? work_dir : P.cache_dir;
   const std::string tilted_path = cache + "/tilted_" + tkey.hex() + ".bed";
 
+  std::int64_t steps_found = 0;  // steps already in the state this call starts from
   DemSystem sys = [&]() -> DemSystem {
     if (fs::exists(enc_ckpt) && fs::exists(enc_rows)) {
       run.notes += "resumed from " + enc_ckpt + "; ";
       run.rows = read_rows(enc_rows);
       // The settled state is the tilted bed's (normally still in the cache).
       if (fs::exists(tilted_path)) run.settled_kinetic_energy = DemSystem::load(tilted_path).kinetic_energy();
-      return DemSystem::load(enc_ckpt);
+      DemSystem s = DemSystem::load(enc_ckpt);
+      steps_found = s.steps_taken();
+      return s;
     }
     if (fs::exists(tilted_path)) {
       run.notes += "reused tilted bed " + tilted_path + "; ";
       DemSystem s = DemSystem::load(tilted_path);
       run.settled_kinetic_energy = s.kinetic_energy();
+      steps_found = s.steps_taken();
       return s;
     }
     // The bed comes before the protocol's clock: its lines ride on the progress at 0 %.
@@ -217,6 +221,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
       s = DemSystem::load(prep_ckpt);
       run.notes += "resumed from " + prep_ckpt + "; ";
     }
+    steps_found = s.steps_taken();
     if (P.threads > 0) s.set_threads(P.threads);
     if (P.quiescent_all_stages) s.set_quiescent_skip(P.quiescent);  // neither is in the file
     s.set_self_gravity(P.self_gravity);
@@ -303,6 +308,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   }
   run.lofted = sys.lofted_count();
   run.steps = sys.steps_taken();
+  run.steps_this_run = sys.steps_taken() - steps_found;
   run.dt = sys.dt();
   run.k_n = sys.k_n();
   run.skipped_time = sys.skipped_time();

@@ -60,7 +60,12 @@ struct PatchRun {
   double bed_kinetic_energy = 0;     ///< J, after building
   double settled_kinetic_energy = 0; ///< J, after the settle stage
   std::size_t lofted = 0;
+  /// The bed's step count since it was poured: building, tilt, settle and encounter, cached
+  /// and checkpointed stages included (the same number whatever was cached).
   std::int64_t steps = 0;
+  /// Steps this call integrated in the tilt, settle and encounter: not the bed build (in
+  /// bed.steps) nor stages found in a cache or a checkpoint. The work behind its wall time.
+  std::int64_t steps_this_run = 0;
   double dt = 0, k_n = 0;
   double skipped_time = 0;           ///< s of the tilt, settle and encounter skipped at rest
   double simulated_time = 0;         ///< s of the tilt, settle and encounter in all

@@ -155,7 +155,8 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
   j["counted_count"] = static_cast<long>(area.n_counted);
   j["particles"] = run.radius.size();
   j["lofted"] = run.lofted;
-  j["steps"] = static_cast<long>(run.steps);
+  j["steps"] = static_cast<long>(run.steps);  // since the bed was poured (cached stages included)
+  j["steps_this_run"] = static_cast<long>(run.steps_this_run);
   j["dt_s"] = run.dt;
   j["k_n_Npm"] = run.k_n;
   j["simulated_time_s"] = run.simulated_time;

@@ -96,6 +96,13 @@ void expect_same_result(const std::string& unit, const std::string& whole_unit) 
     EXPECT_EQ(field(a, key), field(b, key)) << key;
 }
 
+/// An integer field of a result.json ("key": 123).
+long json_integer(const std::string& json, const std::string& key) {
+  const size_t p = json.find("\"" + key + "\"");
+  if (p == std::string::npos) return -1;
+  return std::atol(json.c_str() + json.find(':', p) + 1);
+}
+
 /// Runs the killed scenario again (it resumes) and compares its unit with the same unit of the
 /// uninterrupted run in the sibling folder "whole".
 void rerun_and_expect_the_uninterrupted_result(const std::string& killed, const std::string& out,
@@ -125,6 +132,26 @@ TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
   if (finished) GTEST_SKIP() << "the run finished before the kill landed";
 
   rerun_and_expect_the_uninterrupted_result(killed, out, unit);
+
+  // "steps" counts the bed's history (the same for all three runs); "steps_this_run" the work
+  // of the run: all of the protocol for the whole run (not the bed build), less for the one
+  // that resumed, and only the encounter for a run that finds the tilted bed in the cache.
+  std::string whole_unit = unit;
+  whole_unit.replace(whole_unit.find("/killed/"), 8, "/whole/");
+  r = run("run " + dir + "/whole.yaml --out " + dir + "/again --quiet");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::string again_unit = unit;
+  again_unit.replace(again_unit.find("/killed/"), 8, "/again/");
+  const std::string whole = read(whole_unit + "/result.json"), resumed = read(unit + "/result.json"),
+                    again = read(again_unit + "/result.json");
+  const long total = json_integer(whole, "steps"), whole_run = json_integer(whole, "steps_this_run");
+  EXPECT_EQ(json_integer(resumed, "steps"), total);
+  EXPECT_EQ(json_integer(again, "steps"), total);
+  EXPECT_GT(whole_run, 0);
+  EXPECT_LT(whole_run, total);  // the bed build is not this run's protocol work
+  EXPECT_LT(json_integer(resumed, "steps_this_run"), whole_run);
+  EXPECT_GT(json_integer(again, "steps_this_run"), 0);
+  EXPECT_LT(json_integer(again, "steps_this_run"), whole_run);
 }
 
 // The tilt of a full-size bed takes hours, so it checkpoints too: a run killed in the middle of
