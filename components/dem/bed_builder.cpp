@@ -1,7 +1,11 @@
 #include "components/dem/bed_builder.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <random>
 #include <sstream>
@@ -176,29 +180,90 @@ BedReport measure_bed(const DemSystem& s) {
   return r;
 }
 
+namespace {
+/// The builder's own state beside a checkpointed DemSystem: the stage to continue, its start
+/// time, and what the report has gathered so far. Doubles in hex (%a) so a resume is exact.
+struct BuildState {
+  std::size_t stage = 0;
+  double stage_start = 0, simulated = 0, column_height = 0, last_rest_ratio = 0;
+  std::int64_t steps0 = 0, system_steps = 0;  ///< system_steps ties it to its DemSystem file
+  std::string log;
+};
+
+void save_build_state(const std::string& path, const BuildState& b) {
+  const std::string tmp = path + ".tmp";
+  {
+    std::ofstream f(tmp);
+    char line[512];
+    std::snprintf(line, sizeof line, "tidesurf-bed-build 1\n%zu %a %a %a %a %lld %lld\n", b.stage, b.stage_start,
+                  b.simulated, b.column_height, b.last_rest_ratio, static_cast<long long>(b.steps0),
+                  static_cast<long long>(b.system_steps));
+    f << line << b.log;
+    if (!f) throw std::runtime_error("build_bed: cannot write the checkpoint " + tmp);
+  }
+  if (std::rename(tmp.c_str(), path.c_str()) != 0)
+    throw std::runtime_error("build_bed: cannot rename " + tmp + " into place");
+}
+
+/// False when there is no usable state (missing, another version, or not the one that goes
+/// with the saved system: a kill between the two renames).
+bool load_build_state(const std::string& path, BuildState* b) {
+  std::ifstream f(path);
+  std::string magic, version, numbers;
+  if (!(f >> magic >> version) || magic != "tidesurf-bed-build" || version != "1") return false;
+  std::getline(f, numbers);
+  std::getline(f, numbers);
+  long long s0 = 0, ss = 0;
+  if (std::sscanf(numbers.c_str(), "%zu %la %la %la %la %lld %lld", &b->stage, &b->stage_start, &b->simulated,
+                  &b->column_height, &b->last_rest_ratio, &s0, &ss) != 7)
+    return false;
+  b->steps0 = s0;
+  b->system_steps = ss;
+  std::ostringstream rest;
+  rest << f.rdbuf();
+  b->log = rest.str();
+  return true;
+}
+}  // namespace
+
 DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t seed,
-                    BedReport* report, const BedProgressFn& progress) {
+                    BedReport* report, const BedProgressFn& progress, const BedCheckpoint& checkpoint) {
   validate(params);
   if (spec.stage_gravity.empty())
     throw std::invalid_argument("BedSpec.stage_gravity: need at least one stage");
   const std::vector<double> radii = sample_radii(spec, seed);
   const double rho = spec.grain_density > 0 ? spec.grain_density
                                             : spec.bulk_density / spec.packing_fraction;
-  double H = 0;
-  const std::vector<Vec3> pos =
-      place_in_column(radii, params.Lx, params.Ly, spec.column_fraction, seed, &H);
-
-  // Building stages: stiff enough for the fall from the column top at the first stage's g.
-  DemParams build = params;
-  build.k_n = 0;
-  build.dt = 0;
-  build.expected_speed =
-      std::max(params.expected_speed, std::sqrt(2.0 * spec.stage_gravity.front() * H));
-  build.max_overlap_fraction = spec.settle_overlap_fraction;
-  DemSystem s(build, radii, pos, rho);
-  // Poured grains are in random order in memory; sorted in space, a grain's partners are
-  // near it in the arrays too (cheaper steps while settling, and again once settled below).
-  s.sort_spatially();
+  BuildState resume;
+  bool resuming = !checkpoint.path.empty() && std::filesystem::exists(checkpoint.path) &&
+                        load_build_state(checkpoint.path + ".stage", &resume);
+  DemSystem s = [&]() {
+    if (resuming) {
+      DemSystem c = DemSystem::load(checkpoint.path);
+      if (c.steps_taken() == resume.system_steps) return c;
+      resume = BuildState{};  // killed between the two files: start again
+      resuming = false;
+    }
+    double H = 0;
+    const std::vector<Vec3> pos =
+        place_in_column(radii, params.Lx, params.Ly, spec.column_fraction, seed, &H);
+    resume.column_height = H;
+    // Building stages: stiff enough for the fall from the column top at the first stage's g.
+    DemParams build = params;
+    build.k_n = 0;
+    build.dt = 0;
+    build.expected_speed =
+        std::max(params.expected_speed, std::sqrt(2.0 * spec.stage_gravity.front() * H));
+    build.max_overlap_fraction = spec.settle_overlap_fraction;
+    DemSystem fresh(build, radii, pos, rho);
+    // Poured grains are in random order in memory; sorted in space, a grain's partners are
+    // near it in the arrays too (cheaper steps while settling, and again once settled below).
+    fresh.sort_spatially();
+    resume.steps0 = fresh.steps_taken();
+    resume.stage_start = fresh.time();
+    return fresh;
+  }();
+  const double H = resume.column_height;
   // The final stiffness (what the caller asked for), applied once the fall is over.
   const ContactConstants fin = derive_constants(params, s.constants().r_min,
                                                 s.constants().r_max, s.constants().m_min,
@@ -207,16 +272,25 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
   for (std::size_t k = 0; k < s.size(); ++k) total_mass += s.mass(k);
 
   std::ostringstream log;
-  double sim = 0;
-  std::int64_t steps0 = s.steps_taken();
-  double last_rest_ratio = 0;
-  for (std::size_t st = 0; st < spec.stage_gravity.size(); ++st) {
+  log << resume.log;
+  double sim = resume.simulated;
+  const std::int64_t steps0 = resume.steps0;
+  double last_rest_ratio = resume.last_rest_ratio;
+  auto last_save = std::chrono::steady_clock::now();
+  auto save = [&](std::size_t stage, double stage_start) {
+    BuildState b{stage, stage_start, sim, H, last_rest_ratio, steps0, s.steps_taken(), log.str()};
+    save_build_state(checkpoint.path + ".stage", b);  // first: a state newer than its system is discarded
+    s.save(checkpoint.path);
+    last_save = std::chrono::steady_clock::now();
+  };
+  for (std::size_t st = resume.stage; st < spec.stage_gravity.size(); ++st) {
     const double g = spec.stage_gravity[st];
+    const bool continuing = resuming && st == resume.stage && s.time() > resume.stage_start;
     // After the first (falling) stage the bed is nearly static: switch to the final, softer
     // contacts (if softer) so the remaining stages take the caller's, longer dt.
-    if (st == 1 && fin.k_n < s.k_n()) s.set_stiffness(fin.k_n, fin.dt);
+    if (st == 1 && !continuing && fin.k_n < s.k_n()) s.set_stiffness(fin.k_n, fin.dt);
     s.set_acceleration([g](double) { return Vec3(0, 0, -g); });
-    const double t0 = s.time();
+    const double t0 = continuing ? resume.stage_start : s.time();
     const double ke_rest = spec.rest_ke * total_mass * g * s.constants().r_min;
     double ke = 0;
     while (true) {
@@ -236,12 +310,17 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
       }
       if (dt_stage >= spec.stage_min_time && ke < ke_rest) break;
       if (dt_stage >= spec.stage_max_time) break;
+      if (!checkpoint.path.empty() && checkpoint.minutes > 0 &&
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - last_save).count() >=
+              60.0 * checkpoint.minutes)
+        save(st, t0);
     }
     last_rest_ratio = ke / ke_rest;
     log << "stage " << st << ": g = " << g << " m/s^2, " << s.time() - t0 << " s, KE = " << ke
         << " J (" << last_rest_ratio << "x the rest level" << (ke < ke_rest ? "" : ", NOT at rest: stage_max_time reached")
         << "), k_n = " << s.k_n() << " N/m, dt = " << s.dt() << " s\n";
     sim += s.time() - t0;
+    if (!checkpoint.path.empty() && st + 1 < spec.stage_gravity.size()) save(st + 1, s.time());
   }
   if (s.k_n() != fin.k_n || s.dt() != fin.dt) s.set_stiffness(fin.k_n, fin.dt);
   const std::int64_t steps = s.steps_taken() - steps0;

@@ -74,10 +74,21 @@ std::vector<Vec3> place_in_column(const std::vector<double>& radii, double Lx, d
 /// tens of minutes.
 using BedProgressFn = std::function<void(const std::string& detail)>;
 
+/// Where and how often build_bed saves its state (a full-size build takes 13-27 min): at the
+/// end of every stage and, within a stage, every `minutes` of wall time (0: stage ends only).
+/// A build that finds the checkpoint of the same inputs resumes from it and ends bit for bit
+/// as an uninterrupted build; the caller removes the files (`path`, `path` + ".stage") once
+/// the bed is saved.
+struct BedCheckpoint {
+  std::string path;      ///< empty: no checkpoints
+  double minutes = 10.0;
+};
+
 /// Builds and settles the bed. The returned system carries `params` (its k_n and dt) and
 /// the last stage's gravity; time is reset to 0 and displacements are measured from the end.
 DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t seed,
-                    BedReport* report = nullptr, const BedProgressFn& progress = {});
+                    BedReport* report = nullptr, const BedProgressFn& progress = {},
+                    const BedCheckpoint& checkpoint = {});
 
 /// Tiles a settled periodic bed nx x ny times laterally (box nx Lx x ny Ly): because the unit
 /// bed is periodic, the copies join seamlessly. Positions, velocities and spins are copied;

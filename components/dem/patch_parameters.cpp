@@ -33,7 +33,7 @@ void declare_patch_parameters(ParameterSet& p) {
   p.real("top_layer", "1", "3", "Depth of the observed top layer, in units of R_max.").above(0);
   p.real("record_interval", "s", "60 s", "Rows of moved.csv during the encounter.").above(0);
   p.real("snapshot_interval", "s", "0 s", "Particle snapshots in particles.pvd (0: none; < 0: start and end only).");
-  p.real("checkpoint_minutes", "min", "10 min", "Wall time between checkpoints of the tilt, settle and encounter (0: stage ends only); a rerun resumes from the last.").at_least(0);
+  p.real("checkpoint_minutes", "min", "10 min", "Wall time between checkpoints of the bed build, tilt, settle and encounter (0: stage ends only); a rerun resumes from the last.").at_least(0);
   p.real("tilt_reuse", "deg", "0 deg",
          "Shortcut: patches whose initial slope rounds to the same value at this step (and |g| within 1 %) reuse "
          "one tilted bed (0: only identical ones).")

@@ -120,9 +120,19 @@ std::string ensure_bed(const PatchProtocol& P, const std::string& work_dir, BedR
   fs::create_directories(dir);
   const std::string path = dir + "/bed_" + bed_key(P) + ".bed";
   if (fs::exists(path)) return path;
-  if (log) log("building a bed of " + std::to_string(P.bed.count) + " spheres (cached in " + path + ")");
-  DemSystem b = build_bed(P.params, P.bed, P.seed, report, progress);
+  // The build checkpoints in the patch's own work folder (two patches may build the same bed
+  // at once), at stage ends and every checkpoint_minutes, and resumes from there.
+  fs::create_directories(work_dir);
+  const BedCheckpoint ckpt{work_dir + "/bed_" + bed_key(P) + ".ckpt", P.checkpoint_minutes};
+  const bool resumed = fs::exists(ckpt.path);
+  if (log)
+    log(std::string(resumed ? "resuming the build of" : "building") + " a bed of " + std::to_string(P.bed.count) +
+        " spheres (cached in " + path + ")");
+  DemSystem b = build_bed(P.params, P.bed, P.seed, report, progress, ckpt);
   b.save(path);
+  std::error_code ec;
+  fs::remove(ckpt.path, ec);
+  fs::remove(ckpt.path + ".stage", ec);
   return path;
 }
 

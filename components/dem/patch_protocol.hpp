@@ -23,7 +23,7 @@ struct PatchProtocol {
   double settle_time = 2 * 3600.0;  ///< s, constant initial acceleration
   double record_interval = 60.0;    ///< s, rows of moved.csv during the encounter
   double threshold = 0.5;           ///< "moved" when |d| > threshold R
-  double checkpoint_minutes = 10.0; ///< wall time between checkpoints of the tilt, settle and encounter (0: stage ends only)
+  double checkpoint_minutes = 10.0; ///< wall time between checkpoints of the bed build, tilt, settle and encounter (0: stage ends only)
   std::string cache_dir;            ///< beds and tilted beds shared by patches ("" = no cache)
   /// Reuse a tilted+settled bed for any patch whose initial slope and |g| round to the same
   /// values at this resolution (deg; 0: only identical ones). A shortcut with a measured error.

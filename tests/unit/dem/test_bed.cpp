@@ -2,6 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -164,4 +166,63 @@ TEST(DemBed, BedAt25DegreesStaysAtRest) {
   EXPECT_LE(moved, s.size() / 20) << moved << " grains moved more than R/2";
   EXPECT_LT(s.kinetic_energy(), ke_tilted + 1e-3 * M * G * s.constants().r_min);
   EXPECT_LT(s.kinetic_energy(), 1e-5 * M * G * s.constants().r_min);
+}
+
+// A full-size bed takes 13-27 min to build: a build killed midway resumes from its last
+// checkpoint and ends bit for bit as the uninterrupted build, whether killed in the first
+// (falling) stage or after the switch to the final stiffness. The "kill" is an exception
+// thrown from the progress callback, which runs between a chunk and its checkpoint.
+TEST(DemBed, BuildKilledMidwayResumesToTheUninterruptedBed) {
+  DemParams p;
+  p.Lx = p.Ly = 1.2;
+  BedSpec spec;
+  spec.count = 60;
+  spec.stage_min_time = 1.0;
+  spec.stage_max_time = 6.0;
+  BedReport whole_rep;
+  std::vector<std::string> lines;
+  const DemSystem whole = build_bed(p, spec, 3, &whole_rep, [&](const std::string& l) { lines.push_back(l); });
+  // Kill points: in the falling stage, in the middle stage (after the stiffness switch at its
+  // start, which a resume inside that stage must not repeat) and near the end.
+  std::vector<int> kills = {3};
+  int first_middle = -1, count_middle = 0;
+  for (std::size_t k = 0; k < lines.size(); ++k)
+    if (lines[k].find("stage 2 of 3") != std::string::npos) {
+      if (first_middle < 0) first_middle = static_cast<int>(k) + 1;
+      ++count_middle;
+    }
+  ASSERT_GT(count_middle, 2) << "the middle stage is too short to be killed in";
+  kills.push_back(first_middle + count_middle / 2);
+  kills.push_back(static_cast<int>(lines.size()) - 2);
+  ASSERT_GT(whole.k_n(), 0.0);
+  struct Killed {};
+  for (const int kill_at : kills) {
+    const std::string path = ::testing::TempDir() + "bed_build_" + std::to_string(kill_at) + ".ckpt";
+    std::filesystem::remove(path);
+    std::filesystem::remove(path + ".stage");
+    const BedCheckpoint every_chunk{path, 1e-9};
+    int n = 0;
+    EXPECT_THROW(build_bed(p, spec, 3, nullptr,
+                           [&](const std::string&) {
+                             if (++n == kill_at) throw Killed{};
+                           },
+                           every_chunk),
+                 Killed);
+    ASSERT_TRUE(std::filesystem::exists(path)) << "no checkpoint before line " << kill_at;
+    BedReport rep;
+    const DemSystem resumed = build_bed(p, spec, 3, &rep, {}, every_chunk);
+    const Particles& a = resumed.particles();
+    const Particles& b = whole.particles();
+    ASSERT_EQ(a.size(), b.size());
+    EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), a.x.size() * sizeof(double)), 0) << kill_at;
+    EXPECT_EQ(std::memcmp(a.z.data(), b.z.data(), a.z.size() * sizeof(double)), 0) << kill_at;
+    EXPECT_EQ(std::memcmp(a.vy.data(), b.vy.data(), a.vy.size() * sizeof(double)), 0) << kill_at;
+    EXPECT_EQ(resumed.k_n(), whole.k_n());
+    EXPECT_EQ(resumed.steps_taken(), whole.steps_taken());
+    EXPECT_EQ(rep.stages, whole_rep.stages);
+    EXPECT_EQ(rep.steps, whole_rep.steps);
+    EXPECT_EQ(rep.simulated_time, whole_rep.simulated_time);
+    EXPECT_EQ(rep.column_height, whole_rep.column_height);
+    EXPECT_EQ(rep.rest_ratio, whole_rep.rest_ratio);
+  }
 }
