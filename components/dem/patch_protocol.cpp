@@ -136,6 +136,20 @@ std::string ensure_bed(const PatchProtocol& P, const std::string& work_dir, BedR
   return path;
 }
 
+std::string encounter_key(const PatchProtocol& P, const std::function<Vec3(double)>& encounter, double t0,
+                          double t1) {
+  const Vec3 a0 = encounter(t0);
+  Digest ekey;
+  ekey.add(bed_key(P));
+  for (double v : {P.tilt_time, P.settle_time, P.record_interval, P.threshold, t0, t1, a0.x(), a0.y(), a0.z()}) ekey.add_value(v);
+  add_shortcuts(ekey, P);
+  for (int k = 1; k <= 16; ++k) {  // a fingerprint of the drive itself
+    Vec3 a = encounter(t0 + (t1 - t0) * k / 16.0);
+    ekey.add_value(a.x()), ekey.add_value(a.y()), ekey.add_value(a.z());
+  }
+  return ekey.hex();
+}
+
 PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& encounter, double t0, double t1,
                    const std::string& work_dir, const PatchCallbacks& cb) {
   auto say = [&](const std::string& s) {
@@ -160,16 +174,10 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   const std::string bkey = bed_key(P);
 
   // The encounter's inputs: a checkpoint is resumed only if they are unchanged.
-  Digest ekey;
-  ekey.add(bkey);
-  for (double v : {P.tilt_time, P.settle_time, P.record_interval, P.threshold, t0, t1, a0.x(), a0.y(), a0.z()}) ekey.add_value(v);
-  add_shortcuts(ekey, P);
-  for (int k = 1; k <= 16; ++k) {  // a fingerprint of the drive itself
-    Vec3 a = encounter(t0 + (t1 - t0) * k / 16.0);
-    ekey.add_value(a.x()), ekey.add_value(a.y()), ekey.add_value(a.z());
-  }
-  const std::string enc_ckpt = work_dir + "/encounter_" + ekey.hex() + ".ckpt";
-  const std::string enc_rows = work_dir + "/encounter_" + ekey.hex() + ".rows.csv";
+  const std::string ekey = encounter_key(P, encounter, t0, t1);
+  run.inputs_key = ekey;
+  const std::string enc_ckpt = work_dir + "/encounter_" + ekey + ".ckpt";
+  const std::string enc_rows = work_dir + "/encounter_" + ekey + ".rows.csv";
 
   // Tilted and settled bed: cached by the bed and the initial acceleration (rounded when
   // the reuse shortcut is on).

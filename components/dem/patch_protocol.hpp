@@ -71,6 +71,7 @@ struct PatchRun {
   double simulated_time = 0;         ///< s of the tilt, settle and encounter in all
   std::size_t frozen = 0;            ///< grains of the frozen substrate
   std::string notes;                 ///< cache hits, resumes (for logs)
+  std::string inputs_key;            ///< encounter_key() of this run
 };
 
 /// What the caller wants to hear during a run (progress, VTK snapshots).
@@ -93,6 +94,12 @@ void write_moved_csv(const std::string& path, const std::vector<MovedRow>& rows)
 
 /// Stable hex digest of everything that determines a bed (for cache file names).
 std::string bed_key(const PatchProtocol& protocol);
+
+/// Stable hex digest of everything that determines a patch's result: the bed, the protocol,
+/// the shortcuts and the drive (its value at 17 times). Names the encounter checkpoint, and
+/// result.json carries it, so a finished result is reused only for the same inputs.
+std::string encounter_key(const PatchProtocol& protocol, const std::function<Vec3(double)>& encounter, double t0,
+                          double t1);
 
 /// Build the protocol's bed into its cache unless it is there; returns its path. Call once
 /// before running patches in parallel, so they share one bed instead of each building it.

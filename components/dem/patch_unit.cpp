@@ -15,9 +15,11 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 
 #include "components/resurfacing/resurfaced_area.hpp"
+#include "framework/digest.hpp"
 #include "framework/json.hpp"
 #include "framework/pvd.hpp"
 
@@ -70,12 +72,32 @@ void write_particles_vtp(const std::string& path, const dem::DemSystem& s, const
   if (w->Write() != 1) throw std::runtime_error("VTK could not write " + path);
 }
 
-bool read_patch_result(const std::string& out_dir, std::size_t facet, PatchUnitResult* r) {
+namespace {
+/// The facet's acceleration from the tape; the last step may pass t1 by less than dt: hold
+/// the tape's end value there.
+std::function<Vec3(double)> drive_of(const Tape& tape, std::size_t facet) {
+  const double t0 = tape.times().front(), t1 = tape.times().back();
+  return [&tape, facet, t0, t1](double t) { return tape.at(facet, std::clamp(t, t0, t1)); };
+}
+}  // namespace
+
+std::string unit_key(const PatchUnitSpec& spec, const Tape& tape) {
+  Digest d;
+  d.add(dem::encounter_key(spec.protocol, drive_of(tape, spec.facet), tape.times().front(), tape.times().back()));
+  d.add_value(static_cast<std::uint64_t>(spec.facet));
+  d.add_value(spec.top_layer_factor);
+  return d.hex();
+}
+
+bool read_patch_result(const std::string& out_dir, std::size_t facet, const std::string& inputs_key,
+                       PatchUnitResult* r) {
   std::ifstream f(patch_dir(out_dir, facet) + "/result.json");
   if (!f) return false;
   std::stringstream ss;
   ss << f.rdbuf();
   std::string text = ss.str();
+  if (!inputs_key.empty() && text.find("\"inputs_key\": \"" + inputs_key + "\"") == std::string::npos)
+    return false;  // computed for other inputs (or before results carried their key)
   auto number = [&](const std::string& key, double* out) {
     size_t p = text.find("\"" + key + "\": ");
     if (p == std::string::npos) return false;
@@ -97,14 +119,17 @@ bool read_patch_result(const std::string& out_dir, std::size_t facet, PatchUnitR
 
 PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, const dem::PatchCallbacks& cb_in) {
   PatchUnitResult result;
-  if (read_patch_result(spec.out_dir, spec.facet, &result)) return result;
+  const std::string key = unit_key(spec, tape);
+  if (read_patch_result(spec.out_dir, spec.facet, key, &result)) return result;
   auto wall0 = std::chrono::steady_clock::now();
   const std::string dir = patch_dir(spec.out_dir, spec.facet);
+  if (fs::exists(dir + "/result.json") && cb_in.log)
+    cb_in.log("facet " + std::to_string(spec.facet) + ": the result in " + dir +
+              " was computed for other inputs (parameters, tape or program revision): computing it again");
   fs::create_directories(dir);
   const double t0 = tape.times().front(), t1 = tape.times().back();
   const std::size_t facet = spec.facet;
-  // The last step may pass t1 by less than dt: hold the tape's end value there.
-  auto drive = [&tape, facet, t0, t1](double t) { return tape.at(facet, std::clamp(t, t0, t1)); };
+  const std::function<Vec3(double)> drive = drive_of(tape, facet);
 
   dem::PatchCallbacks cb = cb_in;
   std::vector<std::pair<double, std::string>> steps;
@@ -175,6 +200,7 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
   bed["note"] = run.bed.steps > 0 ? "built in this run" : "measured on the cached bed (built by an earlier run)";
   j["notes"] = run.notes;
   j["wall_time_s"] = result.wall_s;
+  j["inputs_key"] = key;  // a rerun reuses this result only for the same inputs
   write_file_atomic(dir + "/result.json", j.dump());
   return result;
 }

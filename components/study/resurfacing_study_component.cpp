@@ -131,11 +131,25 @@ void ResurfacingStudy::finalize() {
   dem::PatchProtocol protocol = patch_protocol_from(params_, shared);
   protocol.threads = 1;  // units are the parallel grain here; results do not depend on it
 
+  auto unit_spec = [&](size_t k) {
+    PatchUnitSpec spec;
+    spec.protocol = protocol;
+    spec.facet = chosen.facets[k];
+    spec.out_dir = units_dir;
+    spec.snapshot_interval = params_.real("snapshot_interval");
+    spec.top_layer_factor = params_.real("top_layer");
+    spec.initial_slope_deg = slope[spec.facet];
+    spec.max_slope_change_deg = change[spec.facet];
+    return spec;
+  };
+  // Each unit's inputs, so that only results of the same inputs count as finished.
+  std::vector<std::string> keys(units_);
+  for (size_t k = 0; k < units_; ++k) keys[k] = unit_key(unit_spec(k), tape);
   // This rank's units, round-robin, the finished ones left out.
   std::vector<size_t> mine;
   for (size_t k = 0; k < units_; ++k) {
     PatchUnitResult done;
-    if (static_cast<int>(k % ctx_.ranks) == ctx_.rank && !read_patch_result(units_dir, chosen.facets[k], &done))
+    if (static_cast<int>(k % ctx_.ranks) == ctx_.rank && !read_patch_result(units_dir, chosen.facets[k], keys[k], &done))
       mine.push_back(k);
   }
   int workers = static_cast<int>(params_.integer("unit_threads"));
@@ -156,14 +170,7 @@ void ResurfacingStudy::finalize() {
   auto worker = [&] {
     for (size_t j; (j = next++) < mine.size();) {
       size_t k = mine[j];
-      PatchUnitSpec spec;
-      spec.protocol = protocol;
-      spec.facet = chosen.facets[k];
-      spec.out_dir = units_dir;
-      spec.snapshot_interval = params_.real("snapshot_interval");
-      spec.top_layer_factor = params_.real("top_layer");
-      spec.initial_slope_deg = slope[spec.facet];
-      spec.max_slope_change_deg = change[spec.facet];
+      const PatchUnitSpec spec = unit_spec(k);
       ++running;
       try {
         run_patch_unit(spec, tape);
@@ -201,7 +208,7 @@ void ResurfacingStudy::finalize() {
   for (size_t k = 0; k < units_; ++k) {
     PatchUnitResult r;
     size_t f = chosen.facets[k];
-    if (!read_patch_result(units_dir, f, &r))
+    if (!read_patch_result(units_dir, f, keys[k], &r))
       throw RunError(name() + ": patch " + std::to_string(f) + " has no result (did a rank fail?); rerun to finish it");
     results.push_back({slope[f], change[f], r.resurfaced_pct});
     char row[160];

@@ -180,3 +180,24 @@ TEST(PatchResume, RunKilledInTheTiltResumesThereToTheUninterruptedResult) {
   // The preparation checkpoint is gone once the tilted bed exists.
   EXPECT_FALSE(has_checkpoint(unit + "/work", "prepare_"));
 }
+
+// A finished patch is skipped on a rerun only when its inputs are the same: a changed
+// parameter recomputes it instead of handing back the old result (it once did: the threshold
+// changed from 0.5 to 0.1 and the rerun said "finished earlier").
+TEST(PatchResume, FinishedResultIsReusedOnlyForTheSameInputs) {
+  std::string dir = temp_dir("patch_rerun");
+  Result r = tape_for(dir);
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string scenario = patch_scenario(dir, "whole", "0 min");
+  r = run("run " + scenario + " --out " + dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("(computed"));
+  r = run("run " + scenario + " --out " + dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("(finished earlier"));
+  r = run("run " + scenario + " --out " + dir + "/out --set components.patch.threshold=0.1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("computed for other inputs"));
+  EXPECT_THAT(r.output, HasSubstr("(computed"));
+  EXPECT_THAT(r.output, ::testing::Not(HasSubstr("(finished earlier")));
+}
