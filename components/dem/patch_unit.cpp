@@ -125,7 +125,7 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
   const std::string dir = patch_dir(spec.out_dir, spec.facet);
   if (fs::exists(dir + "/result.json") && cb_in.log)
     cb_in.log("facet " + std::to_string(spec.facet) + ": the result in " + dir +
-              " was computed for other inputs (parameters, tape or program revision): computing it again");
+              " was computed for other inputs (parameters, tape or bed-builder revision): computing it again");
   fs::create_directories(dir);
   const double t0 = tape.times().front(), t1 = tape.times().back();
   const std::size_t facet = spec.facet;
