@@ -76,9 +76,9 @@ using BedProgressFn = std::function<void(const std::string& detail)>;
 
 /// Where and how often build_bed saves its state (a full-size build takes 13-27 min): at the
 /// end of every stage and, within a stage, every `minutes` of wall time (0: stage ends only).
-/// A build that finds the checkpoint of the same inputs resumes from it and ends bit for bit
-/// as an uninterrupted build; the caller removes the files (`path`, `path` + ".stage") once
-/// the bed is saved.
+/// A build that finds a checkpoint at `path` resumes from it and ends bit for bit as an
+/// uninterrupted build would, so `path` must name the inputs (dem.patch puts the bed key in
+/// it); the caller removes the files (`path`, `path` + ".stage") once the bed is saved.
 struct BedCheckpoint {
   std::string path;      ///< empty: no checkpoints
   double minutes = 10.0;
