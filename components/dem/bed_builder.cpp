@@ -291,6 +291,7 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
     if (st == 1 && !continuing && fin.k_n < s.k_n()) s.set_stiffness(fin.k_n, fin.dt);
     s.set_acceleration([g](double) { return Vec3(0, 0, -g); });
     const double t0 = continuing ? resume.stage_start : s.time();
+    const double max_time = st + 1 == spec.stage_gravity.size() ? spec.last_stage_max_time : spec.stage_max_time;
     const double ke_rest = spec.rest_ke * total_mass * g * s.constants().r_min;
     double ke = 0;
     while (true) {
@@ -304,12 +305,12 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
         std::ostringstream m;
         m.precision(3);
         m << "building the bed: stage " << st + 1 << " of " << spec.stage_gravity.size()
-          << " (g = " << g << " m/s^2), " << dt_stage << " s of at most " << spec.stage_max_time
+          << " (g = " << g << " m/s^2), " << dt_stage << " s of at most " << max_time
           << " s, KE " << ke / ke_rest << "x the rest level";
         progress(m.str());
       }
       if (dt_stage >= spec.stage_min_time && ke < ke_rest) break;
-      if (dt_stage >= spec.stage_max_time) break;
+      if (dt_stage >= max_time) break;
       if (!checkpoint.path.empty() && checkpoint.minutes > 0 &&
           std::chrono::duration<double>(std::chrono::steady_clock::now() - last_save).count() >=
               60.0 * checkpoint.minutes)
@@ -317,7 +318,7 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
     }
     last_rest_ratio = ke / ke_rest;
     log << "stage " << st << ": g = " << g << " m/s^2, " << s.time() - t0 << " s, KE = " << ke
-        << " J (" << last_rest_ratio << "x the rest level" << (ke < ke_rest ? "" : ", NOT at rest: stage_max_time reached")
+        << " J (" << last_rest_ratio << "x the rest level" << (ke < ke_rest ? "" : ", NOT at rest: the stage time limit reached")
         << "), k_n = " << s.k_n() << " N/m, dt = " << s.dt() << " s\n";
     sim += s.time() - t0;
     if (!checkpoint.path.empty() && st + 1 < spec.stage_gravity.size()) save(st + 1, s.time());

@@ -31,7 +31,12 @@ struct BedSpec {
   /// m/s^2, settling stages (magnitudes, pointing -z); the last is the real surface gravity.
   std::vector<double> stage_gravity = {1e-2, 1e-3, 1e-4};
   double stage_min_time = 2.0;   ///< s, minimum simulated time per stage
-  double stage_max_time = 60.0;  ///< s, maximum simulated time per stage
+  double stage_max_time = 60.0;  ///< s, maximum simulated time per stage but the last
+  /// s, maximum simulated time of the last stage (at the real surface gravity): a grain
+  /// rolling off a single contact at 1e-4 m/s^2 takes minutes to stop. With 60 s, 5 of 12
+  /// reduced test beds still moved at the end; with 150 s, 2 (both of them still falling from
+  /// the first stage). Only a bed still moving runs longer, so it costs nothing otherwise.
+  double last_stage_max_time = 300.0;
   /// A stage ends when KE < rest_ke * M g R_min (total mass M, that stage's g): mean speed
   /// below sqrt(2 rest_ke g R_min), e.g. 3.5e-5 m/s at 1e-2 m/s^2 and 1e-6.
   double rest_ke = 1e-6;
@@ -56,7 +61,7 @@ struct BedReport {
   double column_height = 0;      ///< m, initial column
   std::string stages;            ///< one line per stage: g, time, KE
   /// KE at the end of the last stage over that stage's rest level (rest_ke M g R_min): <= 1
-  /// when the bed came to rest, > 1 when the stage stopped at stage_max_time still moving.
+  /// when the bed came to rest, > 1 when the stage stopped at its time limit still moving.
   double rest_ratio = 0;
   bool at_rest() const { return rest_ratio <= 1.0; }
 };

@@ -104,7 +104,8 @@ std::string bed_key(const PatchProtocol& p) {
   const BedSpec& b = p.bed;
   d.add_value(static_cast<std::uint64_t>(b.count));
   for (double v : {b.r_min, b.r_max, b.size_slope, b.bulk_density, b.packing_fraction, b.grain_density,
-                   b.column_fraction, b.stage_min_time, b.stage_max_time, b.rest_ke, b.settle_overlap_fraction})
+                   b.column_fraction, b.stage_min_time, b.stage_max_time, b.last_stage_max_time, b.rest_ke,
+                   b.settle_overlap_fraction})
     d.add_value(v);
   for (double g : b.stage_gravity) d.add_value(g);
   d.add_value(p.seed);
@@ -224,7 +225,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
       std::snprintf(m, sizeof m,
                     "warning: the bed did not come to rest (KE %.3g times the rest level when the last settling stage "
                     "reached its %.0f s limit); the tilt starts from a moving bed",
-                    run.bed.rest_ratio, P.bed.stage_max_time);
+                    run.bed.rest_ratio, P.bed.last_stage_max_time);
       say(m);
       run.notes += std::string(m) + "; ";
     }

@@ -106,6 +106,7 @@ TEST(DemBed, BedStoppedByTheTimeLimitIsReportedAsNotAtRest) {
   BedSpec spec = SmallBed::specs();
   spec.stage_min_time = 0.25;
   spec.stage_max_time = 0.5;
+  spec.last_stage_max_time = 0.5;
   BedReport rep;
   build_bed(SmallBed::params(), spec, 7, &rep);
   EXPECT_FALSE(rep.at_rest());
@@ -179,6 +180,7 @@ TEST(DemBed, BuildKilledMidwayResumesToTheUninterruptedBed) {
   spec.count = 60;
   spec.stage_min_time = 1.0;
   spec.stage_max_time = 6.0;
+  spec.last_stage_max_time = 6.0;
   BedReport whole_rep;
   std::vector<std::string> lines;
   const DemSystem whole = build_bed(p, spec, 3, &whole_rep, [&](const std::string& l) { lines.push_back(l); });
