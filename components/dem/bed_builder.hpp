@@ -33,9 +33,9 @@ struct BedSpec {
   double stage_min_time = 2.0;   ///< s, minimum simulated time per stage
   double stage_max_time = 60.0;  ///< s, maximum simulated time per stage but the last
   /// s, maximum simulated time of the last stage (at the real surface gravity): a grain
-  /// rolling off a single contact at 1e-4 m/s^2 takes minutes to stop. With 60 s, 5 of 12
-  /// reduced test beds still moved at the end; with 150 s, 2 (both of them still falling from
-  /// the first stage). Only a bed still moving runs longer, so it costs nothing otherwise.
+  /// rolling off a single contact at 1e-4 m/s^2 takes minutes to stop. Of 12 reduced test
+  /// beds (120 grains, 30 s stages) 5 still moved at the end; with a 150 s last stage, 2 (both
+  /// still falling from the first stage). Only a bed still moving runs longer.
   double last_stage_max_time = 300.0;
   /// A stage ends when KE < rest_ke * M g R_min (total mass M, that stage's g): mean speed
   /// below sqrt(2 rest_ke g R_min), e.g. 3.5e-5 m/s at 1e-2 m/s^2 and 1e-6.
