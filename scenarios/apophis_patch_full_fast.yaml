@@ -1,10 +1,12 @@
 # One DEM patch at the seed study's full size (7141 spheres, 8 x 8 m, 4 h tilt, 2 h settle, 6 h
 # encounter), made affordable by the measured shortcuts and a softer contact:
 #   - expected_speed 0.002 m/s: k_n 100 times lower and dt 10 times longer than
-#     apophis_patch_full.yaml (the overlap rule at 0.02 m/s). NOT error-free: on the reduced
-#     beds the soft contact held at 40.5 deg where 0.006 and 0.02 m/s slid, and moved none of the
-#     grains the stiff contact moved at 38 deg (docs/dem.md "Contact stiffness"). Fine far from
-#     failure (this facet starts at 11.7 deg); for slopes near 40 deg use apophis_patch_full.yaml.
+#     apophis_patch_full.yaml (the overlap rule at 0.02 m/s). NOT error-free near failure: on
+#     reduced beds at 38-40.5 deg the soft contact moved fewer grains than the stiff one on some
+#     beds and more on others (docs/dem.md "Contact stiffness"). Fine far from failure (this
+#     facet starts at 11.7 deg); for slopes near 40 deg use apophis_patch_full.yaml.
+#     Measured: the whole 12 h protocol in 1 h 51 min on one thread plus 13-14 min for the bed
+#     (engine of 12-13; the engine of 12-14 is ~1.3x faster per step on such a bed).
 #   - quiescent_skip 1e-4 with rest_acceleration 2e-5 in the encounter: the setting whose moved
 #     counts matched full runs near failure (docs/dem.md "Shortcuts").
 #   - tilt_reuse 2 deg: a second facet of the same initial-slope bin starts from this one's
