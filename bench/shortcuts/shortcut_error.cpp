@@ -50,7 +50,7 @@
 // Build by hand like the other DEM tools (bench/shortcuts/run.sh does it):
 //   g++ -O3 -DNDEBUG -std=c++17 -fopenmp -I. -I/usr/include/eigen3 bench/shortcuts/shortcut_error.cpp
 //     components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,patch_protocol,self_gravity,thread_tuner}.cpp
-//     framework/digest.cpp -lz -o shortcut_error
+//     framework/{digest,json,errors}.cpp -lz -o shortcut_error
 #include <chrono>
 #include <cmath>
 #include <cstdio>

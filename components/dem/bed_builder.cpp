@@ -11,6 +11,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "framework/json.hpp"
+
 namespace tidesurf::dem {
 
 namespace {
@@ -191,18 +193,11 @@ struct BuildState {
 };
 
 void save_build_state(const std::string& path, const BuildState& b) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream f(tmp);
-    char line[512];
-    std::snprintf(line, sizeof line, "tidesurf-bed-build 1\n%zu %a %a %a %a %lld %lld\n", b.stage, b.stage_start,
-                  b.simulated, b.column_height, b.last_rest_ratio, static_cast<long long>(b.steps0),
-                  static_cast<long long>(b.system_steps));
-    f << line << b.log;
-    if (!f) throw std::runtime_error("build_bed: cannot write the checkpoint " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("build_bed: cannot rename " + tmp + " into place");
+  char line[512];
+  std::snprintf(line, sizeof line, "tidesurf-bed-build 1\n%zu %a %a %a %a %lld %lld\n", b.stage, b.stage_start,
+                b.simulated, b.column_height, b.last_rest_ratio, static_cast<long long>(b.steps0),
+                static_cast<long long>(b.system_steps));
+  write_file_atomic(path, line + b.log);
 }
 
 /// False when there is no usable state (missing, another version, or not the one that goes

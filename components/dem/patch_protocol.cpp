@@ -119,12 +119,13 @@ std::string ensure_bed(const PatchProtocol& P, const std::string& work_dir, BedR
                        const std::function<void(const std::string&)>& log, const BedProgressFn& progress) {
   const std::string dir = P.cache_dir.empty() ? work_dir : P.cache_dir;
   fs::create_directories(dir);
-  const std::string path = dir + "/bed_" + bed_key(P) + ".bed";
+  const std::string key = bed_key(P);
+  const std::string path = dir + "/bed_" + key + ".bed";
   if (fs::exists(path)) return path;
   // The build checkpoints in the patch's own work folder (two patches may build the same bed
   // at once), at stage ends and every checkpoint_minutes, and resumes from there.
   fs::create_directories(work_dir);
-  const BedCheckpoint ckpt{work_dir + "/bed_" + bed_key(P) + ".ckpt", P.checkpoint_minutes};
+  const BedCheckpoint ckpt{work_dir + "/bed_" + key + ".ckpt", P.checkpoint_minutes};
   const bool resumed = fs::exists(ckpt.path);
   if (log)
     log(std::string(resumed ? "resuming the build of" : "building") + " a bed of " + std::to_string(P.bed.count) +

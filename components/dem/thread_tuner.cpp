@@ -6,8 +6,7 @@
 namespace tidesurf::dem {
 
 ThreadTuner::ThreadTuner(int max_threads, Clock clock)
-    : max_(std::max(1, max_threads)), current_(std::max(1, max_threads)),
-      before_probe_(current_), clock_(std::move(clock)) {}
+    : max_(std::max(1, max_threads)), current_(std::max(1, max_threads)), clock_(std::move(clock)) {}
 
 double ThreadTuner::now() const {
   if (clock_) return clock_();
@@ -34,8 +33,7 @@ void ThreadTuner::step_done() {
       if (++count_ == probe_steps) {
         per_step_current_ = (t - t0_) / probe_steps;
         (current_ == 1 ? per_step_one_ : per_step_max_) = per_step_current_;
-        before_probe_ = current_;
-        current_ = current_ == 1 ? max_ : 1;
+        current_ = other(current_);
         phase_ = Phase::timing_other;
         count_ = 0;
         t0_ = t;
@@ -58,7 +56,7 @@ void ThreadTuner::finish_probe(double per_step_other) {
   if (per_step_other < 0.95 * per_step_current_) {
     gap_ = interval;
   } else {
-    current_ = before_probe_;
+    current_ = other(current_);  // back to the count of before the probe
     gap_ = std::min(2.0 * gap_, max_interval);
   }
   phase_ = Phase::running;

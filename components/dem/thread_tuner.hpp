@@ -41,10 +41,10 @@ class ThreadTuner {
   enum class Phase { running, timing_current, timing_other };
   double now() const;
   void finish_probe(double per_step_other);
+  int other(int threads) const { return threads == 1 ? max_ : 1; }
 
   int max_ = 1;
   int current_ = 1;
-  int before_probe_ = 1;
   Clock clock_;
   Phase phase_ = Phase::running;
   bool started_ = false;

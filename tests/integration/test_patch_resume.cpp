@@ -103,15 +103,19 @@ long json_integer(const std::string& json, const std::string& key) {
   return std::atol(json.c_str() + json.find(':', p) + 1);
 }
 
+/// The same unit of another run of the test: <dir>/killed/patch_N -> <dir>/<other>/patch_N.
+std::string sibling_unit(const std::string& killed_unit, const std::string& other) {
+  std::string u = killed_unit;
+  return u.replace(u.find("/killed/"), 8, "/" + other + "/");
+}
+
 /// Runs the killed scenario again (it resumes) and compares its unit with the same unit of the
 /// uninterrupted run in the sibling folder "whole".
 void rerun_and_expect_the_uninterrupted_result(const std::string& killed, const std::string& out,
                                                const std::string& unit) {
   Result r = run("run " + killed + " --out " + out + " --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::string whole_unit = unit;
-  whole_unit.replace(whole_unit.find("/killed/"), 8, "/whole/");
-  expect_same_result(unit, whole_unit);
+  expect_same_result(unit, sibling_unit(unit, "whole"));
 }
 
 }  // namespace
@@ -136,14 +140,10 @@ TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
   // "steps" counts the bed's history (the same for all three runs); "steps_this_run" the work
   // of the run: all of the protocol for the whole run (not the bed build), less for the one
   // that resumed, and only the encounter for a run that finds the tilted bed in the cache.
-  std::string whole_unit = unit;
-  whole_unit.replace(whole_unit.find("/killed/"), 8, "/whole/");
   r = run("run " + dir + "/whole.yaml --out " + dir + "/again --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  std::string again_unit = unit;
-  again_unit.replace(again_unit.find("/killed/"), 8, "/again/");
-  const std::string whole = read(whole_unit + "/result.json"), resumed = read(unit + "/result.json"),
-                    again = read(again_unit + "/result.json");
+  const std::string whole = read(sibling_unit(unit, "whole") + "/result.json"),
+                    resumed = read(unit + "/result.json"), again = read(sibling_unit(unit, "again") + "/result.json");
   const long total = json_integer(whole, "steps"), whole_run = json_integer(whole, "steps_this_run");
   EXPECT_EQ(json_integer(resumed, "steps"), total);
   EXPECT_EQ(json_integer(again, "steps"), total);
