@@ -29,6 +29,10 @@ find_package(ZLIB REQUIRED)
 find_package(MPI COMPONENTS CXX)   # optional: runs across machines
 
 include(CheckCXXCompilerFlag)
+# sqrt() without errno: nothing here reads errno after a math function, and with errno g++
+# keeps every sqrt scalar (a check and a library call per element), which stops the DEM's
+# contact loop from vectorising. Results are unchanged (IEEE sqrt either way).
+add_compile_options(-fno-math-errno)
 if(TIDESURF_NATIVE)
   check_cxx_compiler_flag(-march=native TIDESURF_HAS_MARCH_NATIVE)
   if(TIDESURF_HAS_MARCH_NATIVE)

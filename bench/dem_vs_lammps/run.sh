@@ -22,7 +22,7 @@ srcs=$(printf "$root/components/dem/%s " dem_params.cpp dem_system.cpp dem_short
 srcs="$srcs $root/framework/json.cpp $root/framework/errors.cpp"
 # The flags of the CMake build (TIDESURF_NATIVE); ARCH="" gives the generic x86-64 baseline.
 arch=${ARCH--march=native -ffp-contract=off}
-g++ -O3 $arch -DNDEBUG -std=c++17 -fopenmp -I"$root" -I/usr/include/eigen3 \
+g++ -O3 $arch -fno-math-errno -DNDEBUG -std=c++17 -fopenmp -I"$root" -I/usr/include/eigen3 \
     "$here/dem_tools.cpp" $srcs -lz -o "$work/dem_tools"
 "$work/dem_tools" export "$bed" "$work/bed.data" > "$work/constants.sh"
 # shellcheck disable=SC1091

@@ -32,35 +32,50 @@ inline double dot3(const double* a, const double* b) {
 /// rotates the spring with the contact frame (n changes slowly over a step).
 /// The rescale (a division and a square root on the critical path) is skipped when the
 /// length would change by less than 1e-8 relative (|h.n|^2 < 2e-8 |h|^2), the common case
-/// of a slowly turning contact.
-inline void project_keep_length(double* h, const double* n) {
+/// of a slowly turning contact. kCommonOnly: the rescale is not done but flagged in `rare`
+/// (see contact_kernel_t).
+template <bool kCommonOnly>
+inline void project_keep_length(double* h, const double* n, bool& rare) {
   const double old2 = dot3(h, h);
-  if (old2 == 0.0) return;
   const double hn = dot3(h, n);
-  h[0] -= hn * n[0];
-  h[1] -= hn * n[1];
-  h[2] -= hn * n[2];
-  if (hn * hn < 2e-8 * old2) return;
-  const double new2 = dot3(h, h);
-  if (new2 > 0.0) {
-    const double s = std::sqrt(old2 / new2);
-    h[0] *= s;
-    h[1] *= s;
-    h[2] *= s;
+  if constexpr (kCommonOnly) {
+    // Branch-free (selects), so that a loop of it vectorises: the same values as below.
+    const bool nonzero = old2 != 0.0;
+    h[0] = nonzero ? h[0] - hn * n[0] : h[0];
+    h[1] = nonzero ? h[1] - hn * n[1] : h[1];
+    h[2] = nonzero ? h[2] - hn * n[2] : h[2];
+    rare |= nonzero & !(hn * hn < 2e-8 * old2);
+  } else {
+    if (old2 == 0.0) return;
+    h[0] -= hn * n[0];
+    h[1] -= hn * n[1];
+    h[2] -= hn * n[2];
+    if (hn * hn < 2e-8 * old2) return;
+    const double new2 = dot3(h, h);
+    if (new2 > 0.0) {
+      const double s = std::sqrt(old2 / new2);
+      h[0] *= s;
+      h[1] *= s;
+      h[2] *= s;
+    }
   }
 }
 /// Linear spring with history plus dashpot, Coulomb-capped: F = -k h - C u, |F| <= cap.
 /// When capped, F is scaled to the cap and the spring rescaled to carry it alone
 /// (h = -F/k): the stored energy stays the physical cap^2/(2k). (LAMMPS instead sets
 /// h = -(F + C u)/k, which under fast sliding can store an arbitrarily large, fictitious
-/// spring energy and trip the energy check.)
+/// spring energy and trip the energy check.) kCommonOnly: a capped spring is flagged in
+/// `rare` instead.
+template <bool kCommonOnly>
 inline void capped_spring(double* h, const double* u, double k, double C, double cap,
-                          double* F) {
+                          double* F, bool& rare) {
   F[0] = -k * h[0] - C * u[0];
   F[1] = -k * h[1] - C * u[1];
   F[2] = -k * h[2] - C * u[2];
   const double f2 = dot3(F, F);
-  if (f2 > cap * cap) {
+  if constexpr (kCommonOnly) {
+    rare |= f2 > cap * cap;
+  } else if (f2 > cap * cap) {
     const double s = (f2 > 0.0) ? cap / std::sqrt(f2) : 0.0;
     const double ik = 1.0 / k;
     for (int a = 0; a < 3; ++a) {
@@ -92,13 +107,21 @@ inline double edge_fraction(double x, double xdot, double dt, bool was_touching)
 /// `edges`: apply the first/last-step correction (edge_fraction), with `was_touching` the
 /// pair's state at the previous evaluation. Updates the history `h`.
 /// Returns |F_n| (the uncorrected normal force magnitude, used by the caps).
+///
+/// kCommonOnly = true is the common case only, for vectorised loops: a contact that needs one
+/// of the rare branches (an edge step, a spring rescale, a capped spring or twist) sets
+/// `rare` and its F, M and h are then not valid: the caller evaluates it again with
+/// kCommonOnly = false from the same inputs. Both forms run the same operations on the
+/// common path, so the results are the same bits. (Vectorised with every branch, each
+/// contact would pay for the square roots and divisions of all the rare paths.)
+template <bool kCommonOnly>
 #if defined(__GNUC__)
 __attribute__((always_inline))
 #endif
-inline double contact_kernel(const KernelConstants& c, const double* n, double x,
-                             const double* vrel, const double* wrel, double sqrt_mu, double Rr,
-                             bool edges, bool was_touching, ContactHistory& h, double* F,
-                             double* M) {
+inline double contact_kernel_t(const KernelConstants& c, const double* n, double x,
+                               const double* vrel, const double* wrel, double sqrt_mu,
+                               double Rr, bool edges, bool was_touching, ContactHistory& h,
+                               double* F, double* M, bool& rare) {
   using detail::dot3;
   const double Cn = c.alpha_n * sqrt_mu;
   const double Ct = c.alpha_t * sqrt_mu;
@@ -108,18 +131,22 @@ inline double contact_kernel(const KernelConstants& c, const double* n, double x
   const double fn_abs = std::fabs(fn);
   // Edge steps: the dashpot (about constant over the window) is weighted by f; the spring
   // force, a ramp from 0, by its exact integral k |xdot| (f dt)^2 / 2 over the step.
-  const double f = edges ? edge_fraction(x, vn, c.dt, was_touching) : 0.0;
   double w = 1.0, fn_applied = fn;
-  if (f > 0.0) {
-    w = f;
-    fn_applied = 0.5 * c.k_n * std::fabs(vn) * f * f * c.dt + f * Cn * vn;
+  if constexpr (kCommonOnly) {  // edge_fraction > 0, without its division
+    rare |= edges & (x < std::fabs(vn) * c.dt) & !((vn > 0) & was_touching);
+  } else {
+    const double f = edges ? edge_fraction(x, vn, c.dt, was_touching) : 0.0;
+    if (f > 0.0) {
+      w = f;
+      fn_applied = 0.5 * c.k_n * std::fabs(vn) * f * f * c.dt + f * Cn * vn;
+    }
   }
   // Tangential spring with history.
   double ut[3] = {vrel[0] - vn * n[0], vrel[1] - vn * n[1], vrel[2] - vn * n[2]};
-  detail::project_keep_length(h.s, n);
+  detail::project_keep_length<kCommonOnly>(h.s, n, rare);
   for (int a = 0; a < 3; ++a) h.s[a] += ut[a] * c.dt;
   double Ft[3];
-  detail::capped_spring(h.s, ut, c.k_t, Ct, c.mu_s * fn_abs, Ft);
+  detail::capped_spring<kCommonOnly>(h.s, ut, c.k_t, Ct, c.mu_s * fn_abs, Ft, rare);
   F[0] = -fn_applied * n[0] + w * Ft[0];
   F[1] = -fn_applied * n[1] + w * Ft[1];
   F[2] = -fn_applied * n[2] + w * Ft[2];
@@ -128,17 +155,20 @@ inline double contact_kernel(const KernelConstants& c, const double* n, double x
   const double bR2 = bR * bR;
   const double wq = dot3(wrel, n);
   double wr[3] = {wrel[0] - wq * n[0], wrel[1] - wq * n[1], wrel[2] - wq * n[2]};
-  detail::project_keep_length(h.r, n);
+  detail::project_keep_length<kCommonOnly>(h.r, n, rare);
   for (int a = 0; a < 3; ++a) h.r[a] += wr[a] * c.dt;
   double Mr[3];
-  detail::capped_spring(h.r, wr, c.k_n * bR2, Cn * bR2, c.mu_r * bR * fn_abs, Mr);
+  detail::capped_spring<kCommonOnly>(h.r, wr, c.k_n * bR2, Cn * bR2, c.mu_r * bR * fn_abs, Mr,
+                                   rare);
   // Twisting: scalar spring about n, k_q = 2 k_t (beta R_r)^2, C_q = 2 C_t (beta R_r)^2.
   h.q += wq * c.dt;
   const double kq = 2.0 * c.k_t * bR2;
   const double Cq = 2.0 * Ct * bR2;
   const double capq = c.mu_t * c.mu_s * bR * fn_abs;
   double mq = -kq * h.q - Cq * wq;
-  if (std::fabs(mq) > capq) {
+  if constexpr (kCommonOnly) {
+    rare |= std::fabs(mq) > capq;
+  } else if (std::fabs(mq) > capq) {
     mq = (mq > 0 ? capq : -capq);
     h.q = -mq / kq;
   }
@@ -146,6 +176,19 @@ inline double contact_kernel(const KernelConstants& c, const double* n, double x
   M[1] = w * (Mr[1] + mq * n[1]);
   M[2] = w * (Mr[2] + mq * n[2]);
   return fn_abs;
+}
+
+/// The full contact law (every branch): see contact_kernel_t.
+#if defined(__GNUC__)
+__attribute__((always_inline))
+#endif
+inline double contact_kernel(const KernelConstants& c, const double* n, double x,
+                             const double* vrel, const double* wrel, double sqrt_mu, double Rr,
+                             bool edges, bool was_touching, ContactHistory& h, double* F,
+                             double* M) {
+  bool rare = false;
+  return contact_kernel_t<false>(c, n, x, vrel, wrel, sqrt_mu, Rr, edges, was_touching, h, F, M,
+                                 rare);
 }
 
 }  // namespace tidesurf::dem

@@ -18,6 +18,89 @@ KernelConstants kernel_constants(const DemParams& p, const ContactConstants& c, 
   return KernelConstants{c.k_n, c.k_t, c.alpha_n, c.alpha_t, p.mu_s, p.mu_r, p.mu_t, p.beta, dt};
 }
 
+// Pass 2 of compute_forces works through the overlapping pairs kChunk at a time, with the
+// chunk's inputs and outputs in these arrays (38 KB at 128: about the L1 cache).
+constexpr int kChunk = 128;
+struct ContactChunk {
+  // inputs: separation (j - i), R_i + R_j, min(R_i, R_j), R_i, R_j, v_i - v_j,
+  // R_i w_i + R_j w_j, w_i - w_j, sqrt(mu), R_r, touching before, history
+  alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], sumR[kChunk], rmin[kChunk];
+  alignas(64) double ovr[kChunk];  // overlap / rmin, for the overlap stop
+  alignas(64) double Ri[kChunk], Rj[kChunk], dvx[kChunk], dvy[kChunk], dvz[kChunk];
+  alignas(64) double swx[kChunk], swy[kChunk], swz[kChunk], wrx[kChunk], wry[kChunk], wrz[kChunk];
+  alignas(64) double smu[kChunk], rr[kChunk];
+  alignas(64) double s0[kChunk], s1[kChunk], s2[kChunk], r0[kChunk], r1[kChunk], r2[kChunk];
+  alignas(64) double hq[kChunk];
+  alignas(64) std::int64_t was[kChunk], rare[kChunk];  // 64-bit, as the doubles: one vector width
+  // outputs: force on i, torques on i and j, the new history
+  alignas(64) double fx[kChunk], fy[kChunk], fz[kChunk];
+  alignas(64) double tix[kChunk], tiy[kChunk], tiz[kChunk], tjx[kChunk], tjy[kChunk], tjz[kChunk];
+  alignas(64) double os0[kChunk], os1[kChunk], os2[kChunk], or0[kChunk], or1[kChunk], or2[kChunk];
+  alignas(64) double oq[kChunk];
+
+  ContactHistory history_in(int u) const {
+    return ContactHistory{{s0[u], s1[u], s2[u]}, {r0[u], r1[u], r2[u]}, hq[u]};
+  }
+  /// Stores contact u's results: F on i, the torques M + (R_i n) x F on i and
+  /// -M + (-R_j n) x (-F) on j, and the new history.
+  void set_outputs(int u, const double* n, const ContactHistory& h, const double* F,
+                   const double* M) {
+    const double nf[3] = {n[1] * F[2] - n[2] * F[1], n[2] * F[0] - n[0] * F[2],
+                          n[0] * F[1] - n[1] * F[0]};
+    fx[u] = F[0]; fy[u] = F[1]; fz[u] = F[2];
+    tix[u] = M[0] + Ri[u] * nf[0]; tiy[u] = M[1] + Ri[u] * nf[1]; tiz[u] = M[2] + Ri[u] * nf[2];
+    tjx[u] = -M[0] + Rj[u] * nf[0]; tjy[u] = -M[1] + Rj[u] * nf[1]; tjz[u] = -M[2] + Rj[u] * nf[2];
+    os0[u] = h.s[0]; os1[u] = h.s[1]; os2[u] = h.s[2];
+    or0[u] = h.r[0]; or1[u] = h.r[1]; or2[u] = h.r[2];
+    oq[u] = h.q;
+  }
+};
+
+/// Contact u's unit normal n (i towards j), overlap, and relative velocities: of i's contact
+/// point w.r.t. j's, v_i - v_j + (R_i w_i + R_j w_j) x n, and w_i - w_j.
+inline void chunk_contact_geometry(const ContactChunk& ch, int u, double* n, double& ov,
+                                   double* vrel, double* wrel) {
+  const double dist = std::sqrt(ch.dx[u] * ch.dx[u] + ch.dy[u] * ch.dy[u] + ch.dz[u] * ch.dz[u]);
+  const double inv = 1.0 / dist;
+  n[0] = ch.dx[u] * inv;
+  n[1] = ch.dy[u] * inv;
+  n[2] = ch.dz[u] * inv;
+  ov = ch.sumR[u] - dist;
+  vrel[0] = ch.dvx[u] + ch.swy[u] * n[2] - ch.swz[u] * n[1];
+  vrel[1] = ch.dvy[u] + ch.swz[u] * n[0] - ch.swx[u] * n[2];
+  vrel[2] = ch.dvz[u] + ch.swx[u] * n[1] - ch.swy[u] * n[0];
+  wrel[0] = ch.wrx[u];
+  wrel[1] = ch.wry[u];
+  wrel[2] = ch.wrz[u];
+}
+
+/// Pass (b) of compute_forces: the contact law's common case for the chunk's first cn
+/// contacts, as one vectorised loop; contacts that need a rare branch are flagged in ch.rare.
+/// Returns the largest overlap relative to the smaller radius. (`GCC ivdep`, not `omp simd`:
+/// with `omp simd` GCC 12 gives every local array one copy per lane in memory, the stores to
+/// them become scatters and the loop stays scalar. Checked with -fopt-info-vec.)
+#if defined(__GNUC__)
+__attribute__((noinline))
+#endif
+double contact_law_common(const KernelConstants& kc, bool edges, int cn, ContactChunk& ch) {
+#pragma GCC ivdep
+  for (int u = 0; u < cn; ++u) {
+    double nrm[3], ov, vrel[3], wrel[3];
+    chunk_contact_geometry(ch, u, nrm, ov, vrel, wrel);
+    ch.ovr[u] = ov / ch.rmin[u];
+    ContactHistory h = ch.history_in(u);
+    double F[3], M[3];
+    bool rare = false;
+    contact_kernel_t<true>(kc, nrm, ov, vrel, wrel, ch.smu[u], ch.rr[u], edges, ch.was[u] != 0,
+                           h, F, M, rare);
+    ch.rare[u] = rare;
+    ch.set_outputs(u, nrm, h, F, M);
+  }
+  double maxov = 0;
+  for (int u = 0; u < cn; ++u) maxov = std::max(maxov, ch.ovr[u]);
+  return maxov;
+}
+
 inline void cross_add(const double* a, const double* b, double s, double* out) {
   out[0] += s * (a[1] * b[2] - a[2] * b[1]);
   out[1] += s * (a[2] * b[0] - a[0] * b[2]);
@@ -313,6 +396,10 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
   const int nthreads = threads();
   overlapping_.resize(static_cast<std::size_t>(np));
   std::int32_t* active = overlapping_.data();
+  for (auto* g : {&geo_dx_, &geo_dy_, &geo_dz_, &geo_sumr_, &geo_rmin_})
+    g->resize(static_cast<std::size_t>(np));
+  double* gnx = geo_dx_.data(); double* gny = geo_dy_.data(); double* gnz = geo_dz_.data();
+  double* gov = geo_sumr_.data(); double* gmr = geo_rmin_.data();
   std::vector<double> maxov_of(static_cast<std::size_t>(nthreads), 0.0);
   row_sum_.resize(6 * static_cast<std::size_t>(n));
   double* row_sum = row_sum_.data();
@@ -335,65 +422,95 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
       const int i = pr[q].i, j = pr[q].j;
       const double dx = x[j] + pr[q].sx - x[i], dy = y[j] + pr[q].sy - y[i], dz = z[j] - z[i];
       const double sumR = R[i] + R[j];
-      const bool overlaps = dx * dx + dy * dy + dz * dz < sumR * sumR;
+      const double r2 = dx * dx + dy * dy + dz * dz;
+      const bool overlaps = r2 < sumR * sumR;
       if (!overlaps & (touch[q] != 0)) {
         hist[q] = ContactHistory{{0, 0, 0}, {0, 0, 0}, 0};
         res[q] = PairList::Result{{0, 0, 0}, {0, 0, 0}};
         touch[q] = 0;
       }
       active[na] = static_cast<std::int32_t>(q);
+      gnx[na] = dx;
+      gny[na] = dy;
+      gnz[na] = dz;
+      gov[na] = sumR;
+      gmr[na] = std::min(R[i], R[j]);
       na += overlaps;
     }
-    // Pass 2: the contact law for the overlapping pairs. Particle i's force and torque from
-    // its rows are summed here, in pair order from zero (what the accumulation below did
-    // before, so the sums are the same bits); j's share goes through the result slot.
+    // Pass 2: the contact law for the overlapping pairs, in chunks of kChunk contacts: (a) the
+    // chunk's inputs are gathered from the particles and pairs into small arrays (in L1),
+    // (b) the contact law runs over them as one vectorised loop, (c) the results go back to
+    // the pairs. In scalar form (one contact after the other) each contact opened with a
+    // square root and a division and ran ~300 dependent instructions: the processor could
+    // not overlap consecutive contacts. The operations per contact are those of the scalar
+    // code, so the bits are too (branches become selects; IEEE sqrt and division are exact
+    // in vector form). Particle i's force and torque from its rows are summed in (c), in pair
+    // order from zero; j's share goes through the result slot.
     for (long k = k0; k < k1; ++k)
       for (int c = 0; c < 6; ++c) row_sum[6 * k + c] = 0.0;
     long cur = na > q0 ? pr[active[q0]].i : -1;
     double Fi[3] = {0, 0, 0}, Ti[3] = {0, 0, 0};
-    for (long a = q0; a < na; ++a) {
-      const long q = active[a];
-      const int i = pr[q].i, j = pr[q].j;
-      if (i != cur) {
-        for (int c = 0; c < 3; ++c) {
-          row_sum[6 * cur + c] = Fi[c];
-          row_sum[6 * cur + 3 + c] = Ti[c];
-          Fi[c] = Ti[c] = 0.0;
+    ContactChunk ch;
+    for (long c0 = q0; c0 < na; c0 += kChunk) {
+      const int cn = static_cast<int>(std::min<long>(kChunk, na - c0));
+      for (int u = 0; u < cn; ++u) {  // (a) gather
+        const long q = active[c0 + u];
+        const int i = pr[q].i, j = pr[q].j;
+        ch.dx[u] = gnx[c0 + u];
+        ch.dy[u] = gny[c0 + u];
+        ch.dz[u] = gnz[c0 + u];
+        ch.sumR[u] = gov[c0 + u];
+        ch.rmin[u] = gmr[c0 + u];
+        ch.Ri[u] = R[i];
+        ch.Rj[u] = R[j];
+        ch.dvx[u] = vx[i] - vx[j];
+        ch.dvy[u] = vy[i] - vy[j];
+        ch.dvz[u] = vz[i] - vz[j];
+        ch.swx[u] = R[i] * wx[i] + R[j] * wx[j];
+        ch.swy[u] = R[i] * wy[i] + R[j] * wy[j];
+        ch.swz[u] = R[i] * wz[i] + R[j] * wz[j];
+        ch.wrx[u] = wx[i] - wx[j];
+        ch.wry[u] = wy[i] - wy[j];
+        ch.wrz[u] = wz[i] - wz[j];
+        ch.smu[u] = pr[q].sqrt_mu;
+        ch.rr[u] = pr[q].rr;
+        ch.was[u] = touch[q];
+        const ContactHistory& h = hist[q];
+        ch.s0[u] = h.s[0]; ch.s1[u] = h.s[1]; ch.s2[u] = h.s[2];
+        ch.r0[u] = h.r[0]; ch.r1[u] = h.r[1]; ch.r2[u] = h.r[2];
+        ch.hq[u] = h.q;
+      }
+      maxov = std::max(maxov, contact_law_common(kc, edges, cn, ch));  // (b)
+      for (int u = 0; u < cn; ++u) {  // (b') the rare ones again, with every branch
+        if (!ch.rare[u]) continue;
+        double nrm[3], ov, vrel[3], wrel[3];
+        chunk_contact_geometry(ch, u, nrm, ov, vrel, wrel);
+        ContactHistory h = ch.history_in(u);
+        double F[3], M[3];
+        contact_kernel(kc, nrm, ov, vrel, wrel, ch.smu[u], ch.rr[u], edges, ch.was[u] != 0, h,
+                       F, M);
+        ch.set_outputs(u, nrm, h, F, M);
+      }
+      for (int u = 0; u < cn; ++u) {  // (c) results back to the pairs, i's rows summed
+        const long q = active[c0 + u];
+        const int i = pr[q].i;
+        if (i != cur) {
+          for (int c = 0; c < 3; ++c) {
+            row_sum[6 * cur + c] = Fi[c];
+            row_sum[6 * cur + 3 + c] = Ti[c];
+            Fi[c] = Ti[c] = 0.0;
+          }
+          cur = i;
         }
-        cur = i;
+        hist[q] = ContactHistory{{ch.os0[u], ch.os1[u], ch.os2[u]},
+                                 {ch.or0[u], ch.or1[u], ch.or2[u]}, ch.oq[u]};
+        PairList::Result& o = res[q];
+        o.f[0] = ch.fx[u]; o.f[1] = ch.fy[u]; o.f[2] = ch.fz[u];
+        o.tj[0] = ch.tjx[u]; o.tj[1] = ch.tjy[u]; o.tj[2] = ch.tjz[u];
+        Fi[0] += ch.fx[u]; Fi[1] += ch.fy[u]; Fi[2] += ch.fz[u];
+        Ti[0] += ch.tix[u]; Ti[1] += ch.tiy[u]; Ti[2] += ch.tiz[u];
+        touch[q] = 1;
       }
-      const double d[3] = {x[j] + pr[q].sx - x[i], y[j] + pr[q].sy - y[i], z[j] - z[i]};
-      const double r2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
-      const double sumR = R[i] + R[j];
-      const double dist = std::sqrt(r2);
-      const double inv = 1.0 / dist;
-      const double nrm[3] = {d[0] * inv, d[1] * inv, d[2] * inv};
-      const double ov = sumR - dist;
-      // Relative velocity of i's contact point w.r.t. j's: v_i - v_j + (R_i w_i + R_j w_j) x n.
-      const double sw[3] = {R[i] * wx[i] + R[j] * wx[j], R[i] * wy[i] + R[j] * wy[j],
-                            R[i] * wz[i] + R[j] * wz[j]};
-      const double vrel[3] = {vx[i] - vx[j] + sw[1] * nrm[2] - sw[2] * nrm[1],
-                              vy[i] - vy[j] + sw[2] * nrm[0] - sw[0] * nrm[2],
-                              vz[i] - vz[j] + sw[0] * nrm[1] - sw[1] * nrm[0]};
-      const double wrel[3] = {wx[i] - wx[j], wy[i] - wy[j], wz[i] - wz[j]};
-      double F[3], M[3];
-      contact_kernel(kc, nrm, ov, vrel, wrel, pr[q].sqrt_mu, pr[q].rr, edges, touch[q] != 0,
-                     hist[q], F, M);
-      PairList::Result& o = res[q];
-      double ti[3];
-      for (int a = 0; a < 3; ++a) {
-        o.f[a] = F[a];
-        ti[a] = M[a];
-        o.tj[a] = -M[a];
-      }
-      cross_add(nrm, F, R[i], ti);    // (R_i n) x F
-      cross_add(nrm, F, R[j], o.tj);  // (-R_j n) x (-F)
-      for (int a = 0; a < 3; ++a) {
-        Fi[a] += F[a];
-        Ti[a] += ti[a];
-      }
-      touch[q] = 1;
-      maxov = std::max(maxov, ov / std::min(R[i], R[j]));
     }
     if (cur >= 0)
       for (int c = 0; c < 3; ++c) {
