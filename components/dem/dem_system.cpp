@@ -583,8 +583,66 @@ void DemSystem::step(long n) {
   for (long s = 0; s < n; ++s) step_once();
 }
 
+namespace {
+/// The first half kick and the drift of particles [k0, kend) (fixed[k - k0] != 0: a lofted
+/// or frozen particle, left as it is), and the velocities at the step's end predicted for the
+/// force evaluation (pv, pw). One loop without branches (selects), over raw pointers, with
+/// `GCC ivdep` (no aliasing; local __restrict pointers instead stop g++ 12 from vectorising
+/// at all), so that it vectorises; kSelfGravity adds g_self (a template flag: a branch in the loop, or adding
+/// zeros, would stop the vectorisation or touch the bits).
+struct KickDrift {
+  double *x, *y, *z, *vx, *vy, *vz, *wx, *wy, *wz, *pvx, *pvy, *pvz, *pwx, *pwy, *pwz;
+  const double *fx, *fy, *fz, *tx, *ty, *tz, *m, *I, *sgx, *sgy, *sgz;
+};
+template <bool kSelfGravity>
+void kick_drift(const KickDrift& a, long k0, long kend, const double* fixed, double dt,
+                double g0x, double g0y, double g0z) {
+  const double hdt = 0.5 * dt;
+  double* x = a.x; double* y = a.y; double* z = a.z;
+  double* vx = a.vx; double* vy = a.vy; double* vz = a.vz;
+  double* wx = a.wx; double* wy = a.wy; double* wz = a.wz;
+  double* pvx = a.pvx; double* pvy = a.pvy; double* pvz = a.pvz;
+  double* pwx = a.pwx; double* pwy = a.pwy; double* pwz = a.pwz;
+  const double* fx = a.fx; const double* fy = a.fy;
+  const double* fz = a.fz; const double* tx = a.tx;
+  const double* ty = a.ty; const double* tz = a.tz;
+  const double* m = a.m; const double* I = a.I;
+  const double* sgx = a.sgx; const double* sgy = a.sgy;
+  const double* sgz = a.sgz;
+#pragma GCC ivdep
+  for (long k = k0; k < kend; ++k) {
+    const bool keep = fixed[k - k0] != 0.0;
+    const double im = 1.0 / m[k], iI = 1.0 / I[k];
+    double ax = fx[k] * im + g0x, ay = fy[k] * im + g0y, az = fz[k] * im + g0z;
+    if constexpr (kSelfGravity) {
+      ax += sgx[k];
+      ay += sgy[k];
+      az += sgz[k];
+    }
+    const double bx = tx[k] * iI, by = ty[k] * iI, bz = tz[k] * iI;
+    const double ux = vx[k] + hdt * ax, uy = vy[k] + hdt * ay, uz = vz[k] + hdt * az;
+    const double ox = wx[k] + hdt * bx, oy = wy[k] + hdt * by, oz = wz[k] + hdt * bz;
+    pvx[k] = keep ? pvx[k] : ux + hdt * ax;
+    pvy[k] = keep ? pvy[k] : uy + hdt * ay;
+    pvz[k] = keep ? pvz[k] : uz + hdt * az;
+    pwx[k] = keep ? pwx[k] : ox + hdt * bx;
+    pwy[k] = keep ? pwy[k] : oy + hdt * by;
+    pwz[k] = keep ? pwz[k] : oz + hdt * bz;
+    x[k] = keep ? x[k] : x[k] + dt * ux;
+    y[k] = keep ? y[k] : y[k] + dt * uy;
+    z[k] = keep ? z[k] : z[k] + dt * uz;
+    vx[k] = keep ? vx[k] : ux;
+    vy[k] = keep ? vy[k] : uy;
+    vz[k] = keep ? vz[k] : uz;
+    wx[k] = keep ? wx[k] : ox;
+    wy[k] = keep ? wy[k] : oy;
+    wz[k] = keep ? wz[k] : oz;
+  }
+}
+}  // namespace
+
 void DemSystem::step_once() {
-  const double dt = c_.dt, hdt = 0.5 * dt;
+  const double dt = c_.dt;
   const long n = static_cast<long>(size());
   const long nb = block_count(size());
   const double skin2 = 0.25 * params_.skin * params_.skin;
@@ -596,27 +654,30 @@ void DemSystem::step_once() {
   long newly_lofted = 0;
   Particles& p = p_;
   const double g0x = g_last_.x(), g0y = g_last_.y(), g0z = g_last_.z();
+  const KickDrift kd{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
+                     p.wx.data(), p.wy.data(), p.wz.data(), pvx_.data(), pvy_.data(),
+                     pvz_.data(), pwx_.data(), pwy_.data(), pwz_.data(), p.fx.data(),
+                     p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data(),
+                     p.mass.data(), p.inertia.data(), sg ? sgx_.data() : nullptr,
+                     sg ? sgy_.data() : nullptr, sg ? sgz_.data() : nullptr};
 #pragma omp parallel for schedule(static) num_threads(threads()) reduction(max : maxd2) \
     reduction(+ : newly_lofted)
   for (long b = 0; b < nb; ++b) {
     double P[3] = {0, 0, 0};
     double Wsg = 0;  // sum m v_half . g_self: the self-gravity's work rate
     const long kend = std::min(n, (b + 1) * kBlock);
-    for (long k = b * kBlock; k < kend; ++k) {
+    // The kick and drift first, vectorised (kick_drift), then the block's sums and the
+    // lofting test in a scalar loop. (The flags are bytes; copied to 64-bit values first, or
+    // g++ 12 does not vectorise the loop.)
+    const long k0 = b * kBlock;
+    double fixed_flag[kBlock];
+    for (long k = k0; k < kend; ++k) fixed_flag[k - k0] = (p.lofted[k] | p.frozen[k]) ? 1.0 : 0.0;
+    if (sg)
+      kick_drift<true>(kd, k0, kend, fixed_flag, dt, g0x, g0y, g0z);
+    else
+      kick_drift<false>(kd, k0, kend, fixed_flag, dt, g0x, g0y, g0z);
+    for (long k = k0; k < kend; ++k) {
       if (p.lofted[k] || p.frozen[k]) continue;
-      const double im = 1.0 / p.mass[k], iI = 1.0 / p.inertia[k];
-      double ax = p.fx[k] * im + g0x, ay = p.fy[k] * im + g0y, az = p.fz[k] * im + g0z;
-      if (sg) {
-        ax += sgx_[k];
-        ay += sgy_[k];
-        az += sgz_[k];
-      }
-      const double bx = p.tx[k] * iI, by = p.ty[k] * iI, bz = p.tz[k] * iI;
-      p.vx[k] += hdt * ax; p.vy[k] += hdt * ay; p.vz[k] += hdt * az;
-      p.wx[k] += hdt * bx; p.wy[k] += hdt * by; p.wz[k] += hdt * bz;
-      p.x[k] += dt * p.vx[k]; p.y[k] += dt * p.vy[k]; p.z[k] += dt * p.vz[k];
-      pvx_[k] = p.vx[k] + hdt * ax; pvy_[k] = p.vy[k] + hdt * ay; pvz_[k] = p.vz[k] + hdt * az;
-      pwx_[k] = p.wx[k] + hdt * bx; pwy_[k] = p.wy[k] + hdt * by; pwz_[k] = p.wz[k] + hdt * bz;
       P[0] += p.mass[k] * p.vx[k]; P[1] += p.mass[k] * p.vy[k]; P[2] += p.mass[k] * p.vz[k];
       if (sg) Wsg += p.mass[k] * (p.vx[k] * sgx_[k] + p.vy[k] * sgy_[k] + p.vz[k] * sgz_[k]);
       const double ddx = p.x[k] - xref_[k], ddy = p.y[k] - yref_[k], ddz = p.z[k] - zref_[k];
