@@ -396,10 +396,6 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
   const int nthreads = threads();
   overlapping_.resize(static_cast<std::size_t>(np));
   std::int32_t* active = overlapping_.data();
-  for (auto* g : {&geo_dx_, &geo_dy_, &geo_dz_, &geo_sumr_, &geo_rmin_})
-    g->resize(static_cast<std::size_t>(np));
-  double* gnx = geo_dx_.data(); double* gny = geo_dy_.data(); double* gnz = geo_dz_.data();
-  double* gov = geo_sumr_.data(); double* gmr = geo_rmin_.data();
   std::vector<double> maxov_of(static_cast<std::size_t>(nthreads), 0.0);
   row_sum_.resize(6 * static_cast<std::size_t>(n));
   double* row_sum = row_sum_.data();
@@ -430,11 +426,6 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
         touch[q] = 0;
       }
       active[na] = static_cast<std::int32_t>(q);
-      gnx[na] = dx;
-      gny[na] = dy;
-      gnz[na] = dz;
-      gov[na] = sumR;
-      gmr[na] = std::min(R[i], R[j]);
       na += overlaps;
     }
     // Pass 2: the contact law for the overlapping pairs, in chunks of kChunk contacts: (a) the
@@ -456,11 +447,11 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
       for (int u = 0; u < cn; ++u) {  // (a) gather
         const long q = active[c0 + u];
         const int i = pr[q].i, j = pr[q].j;
-        ch.dx[u] = gnx[c0 + u];
-        ch.dy[u] = gny[c0 + u];
-        ch.dz[u] = gnz[c0 + u];
-        ch.sumR[u] = gov[c0 + u];
-        ch.rmin[u] = gmr[c0 + u];
+        ch.dx[u] = x[j] + pr[q].sx - x[i];  // as in pass 1
+        ch.dy[u] = y[j] + pr[q].sy - y[i];
+        ch.dz[u] = z[j] - z[i];
+        ch.sumR[u] = R[i] + R[j];
+        ch.rmin[u] = std::min(R[i], R[j]);
         ch.Ri[u] = R[i];
         ch.Rj[u] = R[j];
         ch.dvx[u] = vx[i] - vx[j];

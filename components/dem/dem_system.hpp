@@ -227,9 +227,6 @@ class DemSystem {
   double skipped_time_ = 0;
   std::vector<double> scratch_;  // per-block momentum partial sums of a step
   std::vector<std::int32_t> overlapping_;  // compute_forces: indices of the overlapping pairs
-  // compute_forces: per overlapping pair (same slots as overlapping_), the separation, the
-  // sum and the smaller of the radii, from the overlap test.
-  std::vector<double> geo_dx_, geo_dy_, geo_dz_, geo_sumr_, geo_rmin_;
   std::vector<double> row_sum_;  // compute_forces: 6 per particle, force and torque of its rows
 };
 
