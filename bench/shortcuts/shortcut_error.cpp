@@ -20,7 +20,7 @@
 //     is switched to the stiffer contact with DemSystem::set_stiffness (as build_bed itself
 //     switches between its stages) and settled again under the bed's last-stage gravity
 //     (ensure_switched_bed below says why), before the tilt. The bed cache key contains the speed, so
-//     a switched bed is saved under the stiff key, in CACHE_DIR/switched_from_v0.002/ (its
+//     a switched bed is saved under the stiff key, in CACHE_DIR/switched_from_v0.002_rest300/ (its
 //     tilted beds too): a bed built at the stiff contact (other grain positions) never shares
 //     a file with it.
 //   TILT_HOURS, SETTLE_HOURS (defaults 4 and 2): the preparation stages.
@@ -125,7 +125,12 @@ void ensure_switched_bed(const PatchProtocol& soft, const PatchProtocol& P, cons
   s.mark_reference();
   while (true) {
     s.advance_to(s.time() + 0.25);
-    if ((s.time() >= P.bed.stage_min_time && s.kinetic_energy() < ke_rest) || s.time() >= P.bed.stage_max_time) break;
+    // As long as build_bed's last stage may run (300 s): with the former 60 s limit all four
+    // 0.02 m/s switched beds of docs/dem.md were still at 50-163x the rest level, and one of
+    // them slid in an encounter that the same bed, resettled to rest, survived.
+    if ((s.time() >= P.bed.stage_min_time && s.kinetic_energy() < ke_rest) ||
+        s.time() >= P.bed.last_stage_max_time)
+      break;
   }
   double shift = 0;
   for (std::size_t k = 0; k < s.size(); ++k) shift = std::max(shift, s.displacement(k).norm());
@@ -176,7 +181,8 @@ int main(int argc, char** argv) {
   P.settle_time = settle_h * 3600.0;
   if (speed != kBedSpeed) {
     P.params.expected_speed = speed;
-    P.cache_dir = cache + "/switched_from_v" + num(kBedSpeed);
+    // "_rest300": resettled for up to 300 s (the beds of the 60 s limit are in the old folder).
+    P.cache_dir = cache + "/switched_from_v" + num(kBedSpeed) + "_rest300";
   }
   if (variant == "bed") {  // only build (or find) the cached bed (and its switched copy)
     if (speed != kBedSpeed) ensure_switched_bed(soft, P, work);

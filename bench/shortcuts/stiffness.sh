@@ -52,7 +52,7 @@ src="$(mktemp -d)"
 trap 'rm -rf "$src"' EXIT
 git -C "$here" archive HEAD components/dem framework | tar -x -C "$src"
 echo "compiling $tool (one job) with components/dem and framework of commit $(git -C "$here" rev-parse --short HEAD)" >&2
-g++ -O3 -DNDEBUG -std=c++17 -fopenmp -I"$src" -I/usr/include/eigen3 "$here/bench/shortcuts/shortcut_error.cpp" \
+g++ -O3 -fno-math-errno -DNDEBUG -std=c++17 -fopenmp -I"$src" -I/usr/include/eigen3 "$here/bench/shortcuts/shortcut_error.cpp" \
     "$src"/components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,patch_protocol,self_gravity,thread_tuner}.cpp \
     "$src"/framework/{digest,json,errors}.cpp -lz -o "$tool"
 csv="$out/stiffness.csv"
