@@ -68,8 +68,15 @@ foreach(family IN LISTS TIDESURF_FAMILIES)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/components/${family}/*.cpp)
   if(_src)
     add_library(tidesurf_${family} OBJECT ${_src})
-    target_link_libraries(tidesurf_${family} PUBLIC tidesurf_framework SUNDIALS::cvode CGAL::CGAL
+    target_link_libraries(tidesurf_${family} PUBLIC tidesurf_framework SUNDIALS::cvode
                           ${VTK_LIBRARIES} ZLIB::ZLIB PRIVATE tidesurf_warnings)
+    # CGAL only where it is used (no CGAL header is included elsewhere): CGAL::CGAL adds
+    # -frounding-math to every source that links it, which stops optimisations that assume
+    # round-to-nearest and made the DEM's force loop ~1.4x slower (measured 12-14: 8.9 against
+    # 12.8 M particle-steps/s, same bits). The rounding mode at run time is the default either way.
+    if(family STREQUAL "body" OR family STREQUAL "surface")
+      target_link_libraries(tidesurf_${family} PUBLIC CGAL::CGAL)
+    endif()
     list(APPEND TIDESURF_COMPONENT_LIBS tidesurf_${family})
   endif()
 endforeach()
