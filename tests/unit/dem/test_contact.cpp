@@ -2,7 +2,11 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstring>
 
+#include "components/dem/contact_model.hpp"
 #include "components/dem/dem_params.hpp"
 #include "components/dem/dem_system.hpp"
 #include "dem_test_util.hpp"
@@ -108,4 +112,77 @@ TEST(DemContact, StiffnessAndTimestepRules) {
   EXPECT_EQ(d.dt, 1e-4);
   p.eps_n = 1.5;
   EXPECT_THROW(validate(p), std::invalid_argument);
+}
+
+// The force loop applies the contact law's common case vectorised (contact_kernel_t<true>)
+// and redoes every contact it flags as rare with the full law. That is only right if, for
+// every contact not flagged, the common case gives the full law's bits, and if every contact
+// that takes a rare branch of the full law is flagged. Checked on random contacts spread over
+// all the branches: resting and sliding springs, capped rolling and twisting, turning contact
+// frames (spring rescale), first and last overlapping steps (edges), fresh and old histories.
+TEST(DemContact, CommonCaseMatchesTheFullLawBitForBitAndFlagsEveryRareBranch) {
+  KernelConstants c{1.0e5, 2.857e4, 0.37, 0.37, 1.0, 1.05, 1.3, 0.7, 4.3e-4};
+  std::uint64_t state = 12345;
+  auto uniform = [&state]() {  // xorshift: the same sequence everywhere
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  auto range = [&](double a, double b) { return a + (b - a) * uniform(); };
+  int common = 0, rare = 0, rare_edges = 0, rare_other = 0;
+  for (int trial = 0; trial < 20000; ++trial) {
+    double n[3] = {range(-1, 1), range(-1, 1), range(-1, 1)};
+    const double nn = std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for (double& a : n) a /= nn;
+    const double scale = std::pow(10.0, range(-9, -3));  // relative speeds 1e-9 .. 1e-3 m/s
+    const double vrel[3] = {range(-1, 1) * scale, range(-1, 1) * scale, range(-1, 1) * scale};
+    const double wrel[3] = {range(-1, 1) * scale * 10, range(-1, 1) * scale * 10,
+                            range(-1, 1) * scale * 10};
+    // Overlaps from a fraction of one step's travel (edges) to resting loads.
+    const double x = uniform() < 0.1 ? range(0, 2) * scale * c.dt : std::pow(10.0, range(-10, -5));
+    ContactHistory h0{{0, 0, 0}, {0, 0, 0}, 0};
+    if (uniform() < 0.8) {  // an old contact: springs loaded, some nearly in the tangent plane
+      const double hs = std::pow(10.0, range(-12, -6)), hr = std::pow(10.0, range(-12, -6));
+      for (int a = 0; a < 3; ++a) {
+        h0.s[a] = range(-1, 1) * hs;
+        h0.r[a] = range(-1, 1) * hr;
+      }
+      if (uniform() < 0.7)  // mostly tangential already: the common, no-rescale case
+        for (double* v : {h0.s, h0.r}) {
+          const double vn = v[0] * n[0] + v[1] * n[1] + v[2] * n[2];
+          for (int a = 0; a < 3; ++a) v[a] -= vn * n[a];
+        }
+      h0.q = range(-1, 1) * std::pow(10.0, range(-12, -6));
+    }
+    const double sqrt_mu = std::sqrt(range(1.0, 20.0)), Rr = range(0.03, 0.09);
+    const bool edges = uniform() < 0.9, was = uniform() < 0.8;
+    ContactHistory hc = h0, hf = h0;
+    double Fc[3], Mc[3], Ff[3], Mf[3];
+    bool flagged = false, unused = false;
+    const double rc =
+        contact_kernel_t<true>(c, n, x, vrel, wrel, sqrt_mu, Rr, edges, was, hc, Fc, Mc, flagged);
+    const double rf =
+        contact_kernel_t<false>(c, n, x, vrel, wrel, sqrt_mu, Rr, edges, was, hf, Ff, Mf, unused);
+    if (flagged) {
+      ++rare;
+      (edges && edge_fraction(x, n[0] * vrel[0] + n[1] * vrel[1] + n[2] * vrel[2], c.dt, was) > 0
+           ? rare_edges
+           : rare_other)++;
+      continue;
+    }
+    ++common;
+    const auto same = [](double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; };
+    bool all_same = same(rc, rf);
+    for (int a = 0; a < 3; ++a)
+      all_same = all_same && same(Fc[a], Ff[a]) && same(Mc[a], Mf[a]) && same(hc.s[a], hf.s[a]) &&
+                 same(hc.r[a], hf.r[a]);
+    all_same = all_same && same(hc.q, hf.q);
+    ASSERT_TRUE(all_same) << "trial " << trial << ": the common case differs from the full law";
+  }
+  // The sample reaches both sides, and rare contacts for more than the edge step.
+  EXPECT_GT(common, 5000);
+  EXPECT_GT(rare_edges, 100);
+  EXPECT_GT(rare_other, 1000);
+  std::printf("common %d, rare %d (edge %d, other %d)\n", common, rare, rare_edges, rare_other);
 }
