@@ -6,7 +6,8 @@
 #     beds and more on others (docs/dem.md "Contact stiffness"). Fine far from failure (this
 #     facet starts at 11.7 deg); for slopes near 40 deg use apophis_patch_full.yaml.
 #     Measured: the whole 12 h protocol in 1 h 51 min on one thread plus 13-14 min for the bed
-#     (engine of 12-13; the engine of 12-14 is ~1.3x faster per step on such a bed).
+#     (engine of 12-13; the binary of 12-14 05:00 UTC is ~2.5x faster per step: compacted and
+#     vectorised contact loop, no -frounding-math; docs/performance.md, not re-run).
 #   - quiescent_skip 1e-4 with rest_acceleration 2e-5 in the encounter: the setting whose moved
 #     counts matched full runs near failure (docs/dem.md "Shortcuts").
 #   - tilt_reuse 2 deg: a second facet of the same initial-slope bin starts from this one's
