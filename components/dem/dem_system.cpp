@@ -19,7 +19,8 @@ KernelConstants kernel_constants(const DemParams& p, const ContactConstants& c, 
 }
 
 // Pass 2 of compute_forces works through the overlapping pairs kChunk at a time, with the
-// chunk's inputs and outputs in these arrays (38 KB at 128: about the L1 cache).
+// chunk's inputs and outputs in these arrays (45 KB at 128; 256, at 90 KB, measured 1.5x
+// slower, 64 about 3 % slower).
 constexpr int kChunk = 128;
 struct ContactChunk {
   // inputs: separation (j - i), R_i + R_j, min(R_i, R_j), R_i, R_j, v_i - v_j,
@@ -429,7 +430,7 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
       na += overlaps;
     }
     // Pass 2: the contact law for the overlapping pairs, in chunks of kChunk contacts: (a) the
-    // chunk's inputs are gathered from the particles and pairs into small arrays (in L1),
+    // chunk's inputs are gathered from the particles and pairs into small arrays (ContactChunk),
     // (b) the contact law runs over them as one vectorised loop, (c) the results go back to
     // the pairs. In scalar form (one contact after the other) each contact opened with a
     // square root and a division and ran ~300 dependent instructions: the processor could

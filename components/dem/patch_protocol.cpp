@@ -177,7 +177,6 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
 
   // The encounter's inputs: a checkpoint is resumed only if they are unchanged.
   const std::string ekey = encounter_key(P, encounter, t0, t1);
-  run.inputs_key = ekey;
   const std::string enc_ckpt = work_dir + "/encounter_" + ekey + ".ckpt";
   const std::string enc_rows = work_dir + "/encounter_" + ekey + ".rows.csv";
 

@@ -71,7 +71,6 @@ struct PatchRun {
   double simulated_time = 0;         ///< s of the tilt, settle and encounter in all
   std::size_t frozen = 0;            ///< grains of the frozen substrate
   std::string notes;                 ///< cache hits, resumes (for logs)
-  std::string inputs_key;            ///< encounter_key() of this run
 };
 
 /// What the caller wants to hear during a run (progress, VTK snapshots).

@@ -96,7 +96,7 @@ bool read_patch_result(const std::string& out_dir, std::size_t facet, const std:
   std::stringstream ss;
   ss << f.rdbuf();
   std::string text = ss.str();
-  if (!inputs_key.empty() && text.find("\"inputs_key\": \"" + inputs_key + "\"") == std::string::npos)
+  if (text.find("\"inputs_key\": \"" + inputs_key + "\"") == std::string::npos)
     return false;  // computed for other inputs (or before results carried their key)
   auto number = [&](const std::string& key, double* out) {
     size_t p = text.find("\"" + key + "\": ");

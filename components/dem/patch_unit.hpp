@@ -34,8 +34,9 @@ std::string patch_dir(const std::string& out_dir, std::size_t facet);
 /// Digest of everything that determines a unit's result (dem::encounter_key of its drive, the
 /// facet, the observer's top layer); result.json carries it.
 std::string unit_key(const PatchUnitSpec& spec, const Tape& tape);
-/// Read a finished unit's result.json: false if absent, unreadable, or (with a non-empty
-/// `inputs_key`) computed for other inputs, so a changed parameter never returns a stale result.
+/// Read a finished unit's result.json: false if absent, unreadable, or computed for other
+/// inputs (its key is not `inputs_key`, unit_key()), so a changed parameter never returns a
+/// stale result.
 bool read_patch_result(const std::string& out_dir, std::size_t facet, const std::string& inputs_key,
                        PatchUnitResult* result);
 /// Run (or skip, when finished) one unit. Throws dem::DemStabilityError, TapeError, ...
