@@ -206,6 +206,9 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
       // The settled state is the tilted bed's (normally still in the cache).
       if (fs::exists(tilted_path)) run.settled_kinetic_energy = DemSystem::load(tilted_path).kinetic_energy();
       DemSystem s = DemSystem::load(enc_ckpt);
+      // The rows are written before the state (below): a run killed between the two left rows
+      // that run past the state's time. Those are dropped; the resumed run records them again.
+      while (run.rows.size() > 1 && run.rows.back().t > s.time() + 0.5 * s.dt()) run.rows.pop_back();
       steps_found = s.steps_taken();
       return s;
     }
@@ -313,8 +316,12 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     if (cb.progress) cb.progress((P.tilt_time + P.settle_time + sys.time() - t0) / total, "encounter");
     double minutes = std::chrono::duration<double>(Clock::now() - last_save).count() / 60.0;
     if (P.checkpoint_minutes > 0 && minutes >= P.checkpoint_minutes) {
-      sys.save(enc_ckpt);
+      // Rows first, then the state (each file atomic): wherever a kill lands, a checkpoint
+      // that exists has rows up to its time at least. The other order could leave a state
+      // whose rows stop one record short (a gap in moved.csv after the resume), or, at the
+      // first checkpoint, a state without rows, which a rerun would ignore.
       write_moved_csv(enc_rows, run.rows);
+      sys.save(enc_ckpt);
       last_save = Clock::now();
     }
   }

@@ -118,20 +118,27 @@ void rerun_and_expect_the_uninterrupted_result(const std::string& killed, const 
   expect_same_result(unit, sibling_unit(unit, "whole"));
 }
 
+/// The setting of the encounter-resume tests in `dir`: the tape, an uninterrupted run into
+/// "whole" and the same patch with a checkpoint at every record, SIGKILLed into "killed" as
+/// soon as its first encounter checkpoint exists. Returns the killed unit's folder ("" when no
+/// checkpoint appeared) and sets *killed to the killed run's scenario.
+std::string killed_in_the_encounter(const std::string& dir, std::string* killed, bool* finished) {
+  Result r = tape_for(dir);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = run("run " + patch_scenario(dir, "whole", "0 min") + " --out " + dir + "/whole --quiet");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  if (r.exit_code != 0) return "";
+  *killed = patch_scenario(dir, "killed", "0.0001 min");
+  return kill_at_checkpoint(dir, *killed, dir + "/killed", "encounter_", finished);
+}
+
 }  // namespace
 
 TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
   std::string dir = temp_dir("patch_resume");
-  Result r = tape_for(dir);
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  r = run("run " + patch_scenario(dir, "whole", "0 min") + " --out " + dir + "/whole --quiet");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-
-  // The same patch with a checkpoint at every record, killed as soon as the first one exists.
-  std::string killed = patch_scenario(dir, "killed", "0.0001 min");
-  std::string out = dir + "/killed";
+  std::string killed, out = dir + "/killed";
   bool finished = false;
-  std::string unit = kill_at_checkpoint(dir, killed, out, "encounter_", &finished);
+  std::string unit = killed_in_the_encounter(dir, &killed, &finished);
   ASSERT_FALSE(unit.empty()) << "no encounter checkpoint appeared";
   if (finished) GTEST_SKIP() << "the run finished before the kill landed";
 
@@ -140,7 +147,7 @@ TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
   // "steps" counts the bed's history (the same for all three runs); "steps_this_run" the work
   // of the run: all of the protocol for the whole run (not the bed build), less for the one
   // that resumed, and only the encounter for a run that finds the tilted bed in the cache.
-  r = run("run " + dir + "/whole.yaml --out " + dir + "/again --quiet");
+  Result r = run("run " + dir + "/whole.yaml --out " + dir + "/again --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const std::string whole = read(sibling_unit(unit, "whole") + "/result.json"),
                     resumed = read(unit + "/result.json"), again = read(sibling_unit(unit, "again") + "/result.json");
@@ -152,6 +159,31 @@ TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
   EXPECT_LT(json_integer(resumed, "steps_this_run"), whole_run);
   EXPECT_GT(json_integer(again, "steps_this_run"), 0);
   EXPECT_LT(json_integer(again, "steps_this_run"), whole_run);
+}
+
+// A kill between the encounter checkpoint's two files leaves rows that run past the saved
+// state (the rows are written first). The resumed run drops them and records them again, so
+// its history has neither a gap nor a repeat. Simulated here: a bogus row appended after the
+// killed run's last record.
+TEST(PatchResume, RowsPastTheCheckpointedStateAreDroppedOnResume) {
+  std::string dir = temp_dir("patch_resume_rows");
+  std::string killed, out = dir + "/killed";
+  bool finished = false;
+  std::string unit = killed_in_the_encounter(dir, &killed, &finished);
+  ASSERT_FALSE(unit.empty()) << "no encounter checkpoint appeared";
+  if (finished) GTEST_SKIP() << "the run finished before the kill landed";
+  std::string rows;
+  for (const auto& e : fs::directory_iterator(unit + "/work"))
+    if (e.path().string().size() > 9 && e.path().string().rfind(".rows.csv") == e.path().string().size() - 9)
+      rows = e.path().string();
+  ASSERT_FALSE(rows.empty()) << "the checkpoint has no rows file";
+  const std::string text = read(rows);
+  const size_t last = text.rfind('\n', text.size() - 2);
+  const double t_last = std::atof(text.c_str() + (last == std::string::npos ? 0 : last + 1));
+  std::ofstream(rows, std::ios::app) << t_last + 60.0 << ",999,9.99,9.99\n";
+
+  rerun_and_expect_the_uninterrupted_result(killed, out, unit);
+  EXPECT_THAT(read(unit + "/moved.csv"), ::testing::Not(HasSubstr(",999,")));
 }
 
 // The tilt of a full-size bed takes hours, so it checkpoints too: a run killed in the middle of
