@@ -34,7 +34,9 @@ components:
 
 std::unique_ptr<Scenario> load(const std::string& text, LoadOptions opt = {}) {
   opt.quiet = true;
-  if (opt.out_dir.empty()) opt.out_dir = testing::TempDir() + "/tidesurf_graph";
+  // One folder per test: ctest runs the tests of this file as parallel processes.
+  if (opt.out_dir.empty())
+    opt.out_dir = testing::TempDir() + "/tidesurf_graph_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
   return Scenario::from_text(text, "test.yaml", testing::TempDir(), opt);
 }
 
