@@ -8,8 +8,9 @@
 #     "Contact stiffness"). For slopes near 40 deg the stiff apophis_patch_full.yaml is the
 #     reference.
 #     Measured on 12-17 (two cores, engine of f9486de): bed 6.6 min, tilt and settle ~61 min,
-#     encounter 13.75-14.75 min (the skip integrated 14.6 % of it); facet 3880: 3 grains moved,
-#     0.051 % resurfaced (docs/performance.md "One DEM patch").
+#     encounter 13.75-14.75 min (the skip integrated 14.6 % of it); a rerun that reused the
+#     tilted bed 13 min 00 s in all; facet 3880: 3 grains moved, 0.051 % resurfaced
+#     (docs/performance.md "One DEM patch").
 #   - quiescent_skip 1e-4 with rest_acceleration 2e-5 in the encounter: the setting whose moved
 #     counts matched full runs near failure (docs/dem.md "Shortcuts").
 #   - tilt_reuse 2 deg: a second facet of the same initial-slope bin starts from this one's
