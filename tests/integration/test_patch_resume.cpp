@@ -172,10 +172,9 @@ TEST(PatchResume, RowsPastTheCheckpointedStateAreDroppedOnResume) {
   std::string unit = killed_in_the_encounter(dir, &killed, &finished);
   ASSERT_FALSE(unit.empty()) << "no encounter checkpoint appeared";
   if (finished) GTEST_SKIP() << "the run finished before the kill landed";
-  std::string rows;
+  std::string rows;  // encounter_<key>.rows.csv, the only .csv in the work folder
   for (const auto& e : fs::directory_iterator(unit + "/work"))
-    if (e.path().string().size() > 9 && e.path().string().rfind(".rows.csv") == e.path().string().size() - 9)
-      rows = e.path().string();
+    if (e.path().extension() == ".csv") rows = e.path().string();
   ASSERT_FALSE(rows.empty()) << "the checkpoint has no rows file";
   const std::string text = read(rows);
   const size_t last = text.rfind('\n', text.size() - 2);

@@ -94,13 +94,16 @@ TIDESURF_REGISTER(ToySink)
 
 namespace {
 
+/// The running test's own output folder: ctest runs the tests of this file as parallel
+/// processes, and a shared folder let two of them write the same manifest at once.
+std::string out_dir_of_this_test(const std::string& stem) {
+  return testing::TempDir() + "/" + stem + "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name();
+}
+
 std::unique_ptr<Scenario> load(const std::string& spin_block, const std::string& window = "start: -3 h, stop: 3 h, sync: 600 s") {
   LoadOptions opt;
   opt.quiet = true;
-  // One folder per test: ctest runs the tests of this file as parallel processes, and a
-  // shared folder let two of them write the same manifest at once.
-  opt.out_dir = testing::TempDir() + "/tidesurf_spin_components_" +
-                ::testing::UnitTest::GetInstance()->current_test_info()->name();
+  opt.out_dir = out_dir_of_this_test("tidesurf_spin_components");
   const std::string text = "scenario: {name: spin_test}\n"
                            "time: {" + window + "}\n"
                            "components:\n"
@@ -218,7 +221,7 @@ TEST(SpinComponents, TumblingWithPeriodsNoShapeCanHaveIsAnInputError) {
       "scenario: {name: t}\ntime: {start: 0 s, stop: 600 s, sync: 600 s}\ncomponents:\n"
       "  body: {type: test.body, moments: [0.999, 0.9995, 1.0]}\n  earth: {type: test.earth}\n"
       "  spin: {type: spin.cvode, spin: {mode: tumbling}}\n  sink: {type: test.sink}\n",
-      "t.yaml", testing::TempDir(), LoadOptions{{}, testing::TempDir() + "/tidesurf_spin_t_" + ::testing::UnitTest::GetInstance()->current_test_info()->name(), true});
+      "t.yaml", testing::TempDir(), LoadOptions{{}, out_dir_of_this_test("tidesurf_spin_t"), true});
   try {
     run_scenario(*sc);
     FAIL() << "no error";
