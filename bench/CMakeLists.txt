@@ -6,3 +6,8 @@ foreach(src IN LISTS _benches)
   target_compile_definitions(${name} PRIVATE TIDESURF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
 endforeach()
+
+# Measurement tools built as targets (not Google Benchmark programs): each folder's tool.
+add_executable(failure_angle failure_angle/failure_angle.cpp)
+target_link_libraries(failure_angle PRIVATE ${TIDESURF_COMPONENT_LIBS} tidesurf_framework)
+vtk_module_autoinit(TARGETS failure_angle MODULES ${VTK_LIBRARIES})

@@ -245,6 +245,7 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
     resume.column_height = H;
     // Building stages: stiff enough for the fall from the column top at the first stage's g.
     DemParams build = params;
+    build.contact_law = ContactLaw::constant_stiffness;  // the seed table's is too soft for it
     build.k_n = 0;
     build.dt = 0;
     build.expected_speed =
@@ -283,7 +284,8 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
     const bool continuing = resuming && st == resume.stage && s.time() > resume.stage_start;
     // After the first (falling) stage the bed is nearly static: switch to the final, softer
     // contacts (if softer) so the remaining stages take the caller's, longer dt.
-    if (st == 1 && !continuing && fin.k_n < s.k_n()) s.set_stiffness(fin.k_n, fin.dt);
+    const bool other_law = fin.mu_ref != s.constants().mu_ref;
+    if (st == 1 && !continuing && (other_law || fin.k_n < s.k_n())) s.set_contact(fin);
     s.set_acceleration([g](double) { return Vec3(0, 0, -g); });
     const double t0 = continuing ? resume.stage_start : s.time();
     const double max_time = st + 1 == spec.stage_gravity.size() ? spec.last_stage_max_time : spec.stage_max_time;
@@ -318,7 +320,7 @@ DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t 
     sim += s.time() - t0;
     if (!checkpoint.path.empty() && st + 1 < spec.stage_gravity.size()) save(st + 1, s.time());
   }
-  if (s.k_n() != fin.k_n || s.dt() != fin.dt) s.set_stiffness(fin.k_n, fin.dt);
+  if (s.k_n() != fin.k_n || s.dt() != fin.dt || s.constants().mu_ref != fin.mu_ref) s.set_contact(fin);
   const std::int64_t steps = s.steps_taken() - steps0;
   s.sort_spatially();  // grains moved while settling: renumber them once more for the runs
   s.reset_clock(0.0);

@@ -103,7 +103,8 @@ inline double edge_fraction(double x, double xdot, double dt, bool was_touching)
 }
 
 /// Computes the contact force and couple on i for overlap `x` > 0.
-/// `sqrt_mu` = sqrt(reduced mass), `Rr` = R_i R_j/(R_i + R_j) (R_i for the floor).
+/// `ks`, `damp`: the pair's stiffness and dashpot factors (PairScale in dem_params.hpp; 1 and
+/// sqrt(reduced mass) for a constant k_n), `Rr` = R_i R_j/(R_i + R_j) (R_i for the floor).
 /// `edges`: apply the first/last-step correction (edge_fraction), with `was_touching` the
 /// pair's state at the previous evaluation. Updates the history `h`.
 /// Returns |F_n| (the uncorrected normal force magnitude, used by the caps).
@@ -119,15 +120,16 @@ template <bool kCommonOnly>
 __attribute__((always_inline))
 #endif
 inline double contact_kernel_t(const KernelConstants& c, const double* n, double x,
-                               const double* vrel, const double* wrel, double sqrt_mu,
+                               const double* vrel, const double* wrel, double ks, double damp,
                                double Rr, bool edges, bool was_touching, ContactHistory& h,
                                double* F, double* M, bool& rare) {
   using detail::dot3;
-  const double Cn = c.alpha_n * sqrt_mu;
-  const double Ct = c.alpha_t * sqrt_mu;
+  const double kn = c.k_n * ks, kt = c.k_t * ks;  // ks = 1 exactly for a constant k_n
+  const double Cn = c.alpha_n * damp;
+  const double Ct = c.alpha_t * damp;
   // Normal: F_n = -(k_n x + C_n v_n) n on i, v_n > 0 when approaching.
   const double vn = dot3(vrel, n);
-  const double fn = c.k_n * x + Cn * vn;
+  const double fn = kn * x + Cn * vn;
   const double fn_abs = std::fabs(fn);
   // Edge steps: the dashpot (about constant over the window) is weighted by f; the spring
   // force, a ramp from 0, by its exact integral k |xdot| (f dt)^2 / 2 over the step.
@@ -138,7 +140,7 @@ inline double contact_kernel_t(const KernelConstants& c, const double* n, double
     const double f = edges ? edge_fraction(x, vn, c.dt, was_touching) : 0.0;
     if (f > 0.0) {
       w = f;
-      fn_applied = 0.5 * c.k_n * std::fabs(vn) * f * f * c.dt + f * Cn * vn;
+      fn_applied = 0.5 * kn * std::fabs(vn) * f * f * c.dt + f * Cn * vn;
     }
   }
   // Tangential spring with history.
@@ -146,7 +148,7 @@ inline double contact_kernel_t(const KernelConstants& c, const double* n, double
   detail::project_keep_length<kCommonOnly>(h.s, n, rare);
   for (int a = 0; a < 3; ++a) h.s[a] += ut[a] * c.dt;
   double Ft[3];
-  detail::capped_spring<kCommonOnly>(h.s, ut, c.k_t, Ct, c.mu_s * fn_abs, Ft, rare);
+  detail::capped_spring<kCommonOnly>(h.s, ut, kt, Ct, c.mu_s * fn_abs, Ft, rare);
   F[0] = -fn_applied * n[0] + w * Ft[0];
   F[1] = -fn_applied * n[1] + w * Ft[1];
   F[2] = -fn_applied * n[2] + w * Ft[2];
@@ -158,11 +160,11 @@ inline double contact_kernel_t(const KernelConstants& c, const double* n, double
   detail::project_keep_length<kCommonOnly>(h.r, n, rare);
   for (int a = 0; a < 3; ++a) h.r[a] += wr[a] * c.dt;
   double Mr[3];
-  detail::capped_spring<kCommonOnly>(h.r, wr, c.k_n * bR2, Cn * bR2, c.mu_r * bR * fn_abs, Mr,
+  detail::capped_spring<kCommonOnly>(h.r, wr, kn * bR2, Cn * bR2, c.mu_r * bR * fn_abs, Mr,
                                    rare);
   // Twisting: scalar spring about n, k_q = 2 k_t (beta R_r)^2, C_q = 2 C_t (beta R_r)^2.
   h.q += wq * c.dt;
-  const double kq = 2.0 * c.k_t * bR2;
+  const double kq = 2.0 * kt * bR2;
   const double Cq = 2.0 * Ct * bR2;
   const double capq = c.mu_t * c.mu_s * bR * fn_abs;
   double mq = -kq * h.q - Cq * wq;
@@ -183,11 +185,11 @@ inline double contact_kernel_t(const KernelConstants& c, const double* n, double
 __attribute__((always_inline))
 #endif
 inline double contact_kernel(const KernelConstants& c, const double* n, double x,
-                             const double* vrel, const double* wrel, double sqrt_mu, double Rr,
-                             bool edges, bool was_touching, ContactHistory& h, double* F,
-                             double* M) {
+                             const double* vrel, const double* wrel, double ks, double damp,
+                             double Rr, bool edges, bool was_touching, ContactHistory& h,
+                             double* F, double* M) {
   bool rare = false;
-  return contact_kernel_t<false>(c, n, x, vrel, wrel, sqrt_mu, Rr, edges, was_touching, h, F, M,
+  return contact_kernel_t<false>(c, n, x, vrel, wrel, ks, damp, Rr, edges, was_touching, h, F, M,
                                  rare);
 }
 

@@ -19,7 +19,7 @@ namespace tidesurf::dem {
 
 namespace {
 constexpr char kMagic[17] = "TIDESURF-DEM-BED";
-constexpr std::uint32_t kVersion = 3;  // 3: frozen flags and skipped time
+constexpr std::uint32_t kVersion = 4;  // 3: frozen flags and skipped time; 4: contact law
 
 /// A pair as stored: the cached per-pair constants are recomputed on load.
 struct PairRecord {
@@ -97,15 +97,24 @@ void put_params(Writer& w, const DemParams& p) {
 #undef X
   w.put<std::uint8_t>(p.floor ? 1 : 0);
   w.put<std::int32_t>(p.energy_check_interval);
+  w.put<std::uint8_t>(static_cast<std::uint8_t>(p.contact_law));
+  w.put<double>(p.seed_damping_min);
 }
 
-DemParams get_params(Reader& r) {
+DemParams get_params(Reader& r, std::uint32_t version) {
   DemParams p;
 #define X(f) p.f = r.get<double>();
   TIDESURF_DEM_PARAM_DOUBLES(X)
 #undef X
   p.floor = r.get<std::uint8_t>() != 0;
   p.energy_check_interval = r.get<std::int32_t>();
+  if (version >= 4) {
+    const auto law = r.get<std::uint8_t>();
+    if (law > static_cast<std::uint8_t>(ContactLaw::seed_table))
+      throw DemFileError("DEM bed file " + r.path + ": unknown contact law " + std::to_string(law));
+    p.contact_law = static_cast<ContactLaw>(law);
+    p.seed_damping_min = r.get<double>();
+  }
   return p;
 }
 
@@ -125,7 +134,7 @@ void DemSystem::save(const std::string& path) const {
   Writer w;
   put_params(w, params_);
   w.put(c_.k_n); w.put(c_.k_t); w.put(c_.dt); w.put(c_.alpha_n); w.put(c_.alpha_t);
-  w.put(c_.m_max); w.put(c_.m_min); w.put(c_.r_min); w.put(c_.r_max);
+  w.put(c_.m_max); w.put(c_.m_min); w.put(c_.r_min); w.put(c_.r_max); w.put(c_.mu_ref);
   w.str(c_.rule);
   w.put(t_); w.put(nstep_); w.put(nrebuild_); w.put(max_overlap_);
   w.put(energy0_); w.put(work_); w.put(work_abs_);
@@ -190,12 +199,16 @@ DemSystem DemSystem::load(const std::string& path) {
   Reader r{buf, 0, path};
   DemSystem s;
   // Version 1 stored DemParams as its raw in-memory struct (same build layout).
-  s.params_ = (ver == 1) ? r.get<DemParams>() : get_params(r);
+  s.params_ = (ver == 1) ? r.get<DemParams>() : get_params(r, ver);
   validate(s.params_);
   s.c_.k_n = r.get<double>(); s.c_.k_t = r.get<double>(); s.c_.dt = r.get<double>();
   s.c_.alpha_n = r.get<double>(); s.c_.alpha_t = r.get<double>();
   s.c_.m_max = r.get<double>(); s.c_.m_min = r.get<double>();
   s.c_.r_min = r.get<double>(); s.c_.r_max = r.get<double>();
+  if (ver >= 4) s.c_.mu_ref = r.get<double>();
+  if (!(s.c_.mu_ref >= 0) || !std::isfinite(s.c_.mu_ref))
+    throw DemFileError("DEM bed file " + path + ": contact reference mass " +
+                       std::to_string(s.c_.mu_ref) + " kg is not >= 0");
   s.c_.rule = r.str();
   s.t_ = r.get<double>(); s.nstep_ = r.get<std::int64_t>(); s.nrebuild_ = r.get<std::int64_t>();
   s.max_overlap_ = r.get<double>();
@@ -231,11 +244,8 @@ DemSystem DemSystem::load(const std::string& path) {
       throw DemFileError("DEM bed file " + path + ": pair (" + std::to_string(q.i) + ", " +
                          std::to_string(q.j) + ") out of range for " + std::to_string(n) +
                          " particles");
-    // Same expressions as build_pair_list, so the cached values are bitwise the same.
-    const double mi = s.p_.mass[q.i], mj = s.p_.mass[q.j];
-    const double ri = s.p_.radius[q.i], rj = s.p_.radius[q.j];
-    s.pairs_.pairs[k] = PairList::Pair{q.i, q.j, q.sx, q.sy, std::sqrt(mi * mj / (mi + mj)),
-                                       ri * rj / (ri + rj)};
+    // As build_pair_list sets them, so the cached values are bitwise the same.
+    s.pairs_.pairs[k] = make_pair(s.p_, q.i, q.j, q.sx, q.sy, s.c_.mu_ref);
   }
   s.pairs_.index(n);
   // Results are recomputed at the next force evaluation; only touching flags gate them.

@@ -32,6 +32,8 @@ void validate(const DemParams& p) {
   require(p.max_overlap_fraction > 0 && p.max_overlap_fraction < 0.1, "max_overlap_fraction",
           p.max_overlap_fraction, "in (0, 0.1)");
   require(p.k_n >= 0, "k_n", p.k_n, ">= 0 (N/m; 0 = overlap rule)");
+  require(p.seed_damping_min > 0 && std::isfinite(p.seed_damping_min), "seed_damping_min",
+          p.seed_damping_min, "> 0 (kg/s)");
   require(p.steps_per_collision > 0, "steps_per_collision", p.steps_per_collision, "> 0");
   require(p.dt >= 0, "dt", p.dt, ">= 0 (s; 0 = from steps_per_collision)");
   require(p.skin > 0, "skin", p.skin, "> 0 (m)");
@@ -39,6 +41,29 @@ void validate(const DemParams& p) {
   require(p.energy_growth_tolerance > 0, "energy_growth_tolerance", p.energy_growth_tolerance,
           "> 0");
   require(p.energy_check_interval >= 1, "energy_check_interval", p.energy_check_interval, ">= 1");
+}
+
+const char* to_string(ContactLaw law) {
+  return law == ContactLaw::seed_table ? "seed_table" : "constant_stiffness";
+}
+
+ContactLaw parse_contact_law(const std::string& name) {
+  if (name == "constant_stiffness") return ContactLaw::constant_stiffness;
+  if (name == "seed_table") return ContactLaw::seed_table;
+  throw std::invalid_argument("contact law '" + name +
+                              "' is unknown: use constant_stiffness or seed_table");
+}
+
+double damping_ratio(double eps) {
+  const double l = std::log(eps);
+  return -l / std::sqrt(constants::pi * constants::pi + l * l);
+}
+
+void complete_constants(ContactConstants& c, const DemParams& p) {
+  c.k_t = 2.0 / 7.0 * c.k_n;
+  c.alpha_n = dashpot_factor(c.k_n, p.eps_n);
+  // The seed's table gives C_t = C_n (pkdgrav's formula with eps_t would give sqrt(2/7) C_n).
+  c.alpha_t = c.mu_ref > 0 ? c.alpha_n : dashpot_factor(c.k_t, p.eps_t);
 }
 
 double dashpot_factor(double k, double eps) {
@@ -58,7 +83,18 @@ ContactConstants derive_constants(const DemParams& p, double r_min, double r_max
   c.m_min = m_min;
   c.m_max = m_max;
   std::ostringstream rule;
-  if (p.k_n > 0) {
+  const double mu_min = 0.5 * m_min;  // two smallest grains: the shortest contact
+  if (p.contact_law == ContactLaw::seed_table) {
+    // One natural frequency w0 for every pair, from the table's C_n of the smallest pair:
+    // C = 2 zeta sqrt(k mu) = 2 zeta mu w0 with k = mu w0^2.
+    c.mu_ref = mu_min;
+    const double w0 = p.seed_damping_min / (2.0 * damping_ratio(p.eps_n) * mu_min);
+    c.k_n = p.k_n > 0 ? p.k_n : mu_min * w0 * w0;
+    rule << "seed table: k_n = " << c.k_n << " N/m x mu/(" << mu_min
+         << " kg) (w0 = " << std::sqrt(c.k_n / mu_min) << " rad/s for every pair"
+         << (p.k_n > 0 ? ", k_n explicit" : "") << "; C_n = C_t = " << p.seed_damping_min
+         << " kg/s x mu/mu_min)";
+  } else if (p.k_n > 0) {
     c.k_n = p.k_n;
     rule << "k_n = " << c.k_n << " N/m (explicit)";
   } else {
@@ -68,8 +104,7 @@ ContactConstants derive_constants(const DemParams& p, double r_min, double r_max
          << " kg, v = " << p.expected_speed << " m/s, f = " << p.max_overlap_fraction
          << ", R_min = " << r_min << " m)";
   }
-  c.k_t = 2.0 / 7.0 * c.k_n;
-  const double mu_min = 0.5 * m_min;  // two smallest grains: the shortest contact
+  complete_constants(c, p);
   if (p.dt > 0) {
     c.dt = p.dt;
     rule << "; dt = " << c.dt << " s (explicit; (pi/N) rule would give "
@@ -79,8 +114,6 @@ ContactConstants derive_constants(const DemParams& p, double r_min, double r_max
     rule << "; dt = (pi/N) sqrt(mu_min/k_n) = " << c.dt << " s (N = " << p.steps_per_collision
          << ", mu_min = " << mu_min << " kg)";
   }
-  c.alpha_n = dashpot_factor(c.k_n, p.eps_n);
-  c.alpha_t = dashpot_factor(c.k_t, p.eps_t);
   c.rule = rule.str();
   return c;
 }

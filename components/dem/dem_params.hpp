@@ -3,9 +3,20 @@
 // All quantities SI. The contact model itself is the contract in DESIGN.md "DEM patch".
 #pragma once
 
+#include <cmath>
 #include <string>
 
 namespace tidesurf::dem {
+
+/// How the contact stiffness depends on the pair.
+enum class ContactLaw {
+  /// One k_n for every pair (the overlap rule, or k_n given): C_n ~ sqrt(reduced mass).
+  constant_stiffness,
+  /// k_n proportional to the reduced mass (one natural frequency for every pair) and
+  /// C_t = C_n: reproduces Kim et al. 2023, Table 1, "C_n = C_t in [9.78, 263] kg/s"
+  /// (docs/dem.md "The seed's contact").
+  seed_table,
+};
 
 struct DemParams {
   // ---- box: periodic in x and y, rigid frictional floor at z = 0, open top ----
@@ -24,6 +35,10 @@ struct DemParams {
   double beta = 0.7;           ///< shape parameter (contact-patch radius / R_r), > 0
 
   // ---- stiffness and timestep ----
+  ContactLaw contact_law = ContactLaw::constant_stiffness;
+  /// kg/s, seed_table only: C_n = C_t of two grains of the smallest radius (the table's
+  /// lower end). With eps_n it sets the common natural frequency w0 = C / (2 zeta mu_min).
+  double seed_damping_min = 9.78;
   /// m/s, the largest impact speed expected; with max_overlap_fraction it sets k_n by the
   /// overlap rule  k_n = m_max v^2 / (f R_min)^2  (the largest grain hitting the floor at v
   /// overlaps it by exactly f R_min; pair impacts overlap less because mu < m_max).
@@ -60,8 +75,29 @@ struct ContactConstants {
   double alpha_n = 0;
   double alpha_t = 0;
   double m_max = 0, m_min = 0, r_min = 0, r_max = 0;
+  /// kg; 0: k_n, k_t hold for every pair. > 0 (seed_table): they are the stiffnesses of a pair
+  /// of reduced mass mu_ref, and a pair of reduced mass mu has mu/mu_ref times them.
+  double mu_ref = 0;
   std::string rule;     ///< how k_n and dt were obtained, for reports
 };
+
+/// A pair's (or a grain's on the floor) factors in the contact law: its stiffnesses are
+/// `stiffness` x (k_n, k_t) and its dashpots alpha x `damping`, for reduced mass mu.
+struct PairScale {
+  double stiffness;  ///< 1 for a constant k_n; mu / mu_ref for the seed table
+  double damping;    ///< sqrt(stiffness mu): alpha is computed for the reference k_n
+};
+inline PairScale pair_scale(double mu, double mu_ref) {
+  if (mu_ref > 0) {
+    const double s = mu / mu_ref;
+    return {s, std::sqrt(s * mu)};
+  }
+  return {1.0, std::sqrt(mu)};
+}
+
+/// "constant_stiffness" / "seed_table"; parse throws std::invalid_argument naming the choices.
+const char* to_string(ContactLaw law);
+ContactLaw parse_contact_law(const std::string& name);
 
 /// Validates `p` (throws std::invalid_argument naming the parameter and the valid range).
 void validate(const DemParams& p);
@@ -73,5 +109,12 @@ ContactConstants derive_constants(const DemParams& p, double r_min, double r_max
 /// Dashpot factor alpha with C = alpha sqrt(mu): a binary collision of reduced mass mu with
 /// linear spring k and dashpot C rebounds with restitution eps exactly (DESIGN.md, factor 2).
 double dashpot_factor(double k, double eps);
+
+/// Damping ratio zeta = C / (2 sqrt(k mu)) of a collision with restitution eps.
+double damping_ratio(double eps);
+
+/// Sets k_t and the dashpot factors of `c` from its k_n and the law (c.mu_ref > 0: the seed
+/// table's C_t = C_n).
+void complete_constants(ContactConstants& c, const DemParams& p);
 
 }  // namespace tidesurf::dem

@@ -24,12 +24,13 @@ KernelConstants kernel_constants(const DemParams& p, const ContactConstants& c, 
 constexpr int kChunk = 128;
 struct ContactChunk {
   // inputs: separation (j - i), R_i + R_j, min(R_i, R_j), R_i, R_j, v_i - v_j,
-  // R_i w_i + R_j w_j, w_i - w_j, sqrt(mu), R_r, touching before, history
+  // R_i w_i + R_j w_j, w_i - w_j, the pair's stiffness and dashpot factors, R_r, touching
+  // before, history
   alignas(64) double dx[kChunk], dy[kChunk], dz[kChunk], sumR[kChunk], rmin[kChunk];
   alignas(64) double ovr[kChunk];  // overlap / rmin, for the overlap stop
   alignas(64) double Ri[kChunk], Rj[kChunk], dvx[kChunk], dvy[kChunk], dvz[kChunk];
   alignas(64) double swx[kChunk], swy[kChunk], swz[kChunk], wrx[kChunk], wry[kChunk], wrz[kChunk];
-  alignas(64) double smu[kChunk], rr[kChunk];
+  alignas(64) double ks[kChunk], damp[kChunk], rr[kChunk];
   alignas(64) double s0[kChunk], s1[kChunk], s2[kChunk], r0[kChunk], r1[kChunk], r2[kChunk];
   alignas(64) double hq[kChunk];
   alignas(64) std::int64_t was[kChunk], rare[kChunk];  // 64-bit, as the doubles: one vector width
@@ -92,8 +93,8 @@ double contact_law_common(const KernelConstants& kc, bool edges, int cn, Contact
     ContactHistory h = ch.history_in(u);
     double F[3], M[3];
     bool rare = false;
-    contact_kernel_t<true>(kc, nrm, ov, vrel, wrel, ch.smu[u], ch.rr[u], edges, ch.was[u] != 0,
-                           h, F, M, rare);
+    contact_kernel_t<true>(kc, nrm, ov, vrel, wrel, ch.ks[u], ch.damp[u], ch.rr[u], edges,
+                           ch.was[u] != 0, h, F, M, rare);
     ch.rare[u] = rare;
     ch.set_outputs(u, nrm, h, F, M);
   }
@@ -200,12 +201,25 @@ void DemSystem::set_stiffness(double k_n, double dt) {
     throw std::invalid_argument("DemSystem::set_stiffness: k_n = " + std::to_string(k_n) +
                                 " N/m and dt = " + std::to_string(dt) + " s must be > 0");
   c_.k_n = k_n;
-  c_.k_t = 2.0 / 7.0 * k_n;
   c_.dt = dt;
-  c_.alpha_n = dashpot_factor(c_.k_n, params_.eps_n);
-  c_.alpha_t = dashpot_factor(c_.k_t, params_.eps_t);
+  complete_constants(c_, params_);
   c_.rule = "k_n = " + std::to_string(k_n) + " N/m, dt = " + std::to_string(dt) +
             " s (set_stiffness)";
+  compute_forces(0.0);
+  restart_energy_account();
+}
+
+void DemSystem::set_contact(const ContactConstants& c) {
+  if (!(c.k_n > 0) || !(c.dt > 0) || !(c.mu_ref >= 0))
+    throw std::invalid_argument("DemSystem::set_contact: k_n = " + std::to_string(c.k_n) +
+                                " N/m, dt = " + std::to_string(c.dt) + " s and mu_ref = " +
+                                std::to_string(c.mu_ref) + " kg must be > 0, > 0 and >= 0");
+  const ContactConstants old = c_;
+  c_ = c;
+  params_.contact_law = c.mu_ref > 0 ? ContactLaw::seed_table : ContactLaw::constant_stiffness;
+  // The grain sizes are this system's, whatever the caller derived them from.
+  c_.m_min = old.m_min; c_.m_max = old.m_max; c_.r_min = old.r_min; c_.r_max = old.r_max;
+  for (auto& pr : pairs_.pairs) pr = make_pair(p_, pr.i, pr.j, pr.sx, pr.sy, c_.mu_ref);
   compute_forces(0.0);
   restart_energy_account();
 }
@@ -255,7 +269,7 @@ void DemSystem::rebuild() {
     else if (p_.y[k] >= Ly) { p_.y[k] -= Ly; ++p_.iy[k]; }
   }
   PairList fresh;
-  build_pair_list(p_, Lx, Ly, params_.skin, threads(), pairs_, fresh);
+  build_pair_list(p_, Lx, Ly, params_.skin, c_.mu_ref, threads(), pairs_, fresh);
   pairs_ = std::move(fresh);
   xref_ = p_.x; yref_ = p_.y; zref_ = p_.z;
   ++nrebuild_;
@@ -384,6 +398,7 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
   std::uint8_t* touch = pairs_.touching.data();
   PairList::Result* res = pairs_.result.data();
   const bool has_floor = params_.floor;
+  const double mu_ref = c_.mu_ref;
   // The edge correction needs the true step; spring_dt = 0 marks a state-only evaluation.
   const bool edges = spring_dt > 0;
   const bool kick = kick_g != nullptr;
@@ -464,7 +479,8 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
         ch.wrx[u] = wx[i] - wx[j];
         ch.wry[u] = wy[i] - wy[j];
         ch.wrz[u] = wz[i] - wz[j];
-        ch.smu[u] = pr[q].sqrt_mu;
+        ch.ks[u] = pr[q].ks;
+        ch.damp[u] = pr[q].damp;
         ch.rr[u] = pr[q].rr;
         ch.was[u] = touch[q];
         const ContactHistory& h = hist[q];
@@ -479,8 +495,8 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
         chunk_contact_geometry(ch, u, nrm, ov, vrel, wrel);
         ContactHistory h = ch.history_in(u);
         double F[3], M[3];
-        contact_kernel(kc, nrm, ov, vrel, wrel, ch.smu[u], ch.rr[u], edges, ch.was[u] != 0, h,
-                       F, M);
+        contact_kernel(kc, nrm, ov, vrel, wrel, ch.ks[u], ch.damp[u], ch.rr[u], edges,
+                       ch.was[u] != 0, h, F, M);
         ch.set_outputs(u, nrm, h, F, M);
       }
       for (int u = 0; u < cn; ++u) {  // (c) results back to the pairs, i's rows summed
@@ -536,7 +552,8 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
           const double vrel[3] = {vx[k] - R[k] * wy[k], vy[k] + R[k] * wx[k], vz[k]};
           const double wrel[3] = {wx[k], wy[k], wz[k]};
           double Ff[3], M[3];
-          contact_kernel(kc, nrm, ov, vrel, wrel, std::sqrt(m[k]), R[k], edges,
+          const PairScale fs = pair_scale(m[k], mu_ref);
+          contact_kernel(kc, nrm, ov, vrel, wrel, fs.stiffness, fs.damping, R[k], edges,
                          floor_touch_[k] != 0, floor_hist_[k], Ff, M);
           for (int a = 0; a < 3; ++a) {
             F[a] += Ff[a];
@@ -784,7 +801,8 @@ double DemSystem::rotational_kinetic_energy() const {
 }
 
 double DemSystem::elastic_energy() const {
-  const double kn = c_.k_n, kt = c_.k_t, b = params_.beta;
+  const double b = params_.beta;
+  double kn = c_.k_n, kt = c_.k_t;  // the pair's, set before each term
   auto springs = [&](const ContactHistory& h, double Rr) {
     const double bR2 = b * b * Rr * Rr;
     return 0.5 * kt * (h.s[0] * h.s[0] + h.s[1] * h.s[1] + h.s[2] * h.s[2]) +
@@ -799,11 +817,16 @@ double DemSystem::elastic_energy() const {
     const double dx = p_.x[pr.j] + pr.sx - p_.x[pr.i], dy = p_.y[pr.j] + pr.sy - p_.y[pr.i],
                  dz = p_.z[pr.j] - p_.z[pr.i];
     const double ov = std::max(0.0, Ri + Rj - std::sqrt(dx * dx + dy * dy + dz * dz));
+    kn = c_.k_n * pr.ks;
+    kt = c_.k_t * pr.ks;
     e += 0.5 * kn * ov * ov + springs(pairs_.history[q], Ri * Rj / (Ri + Rj));
   }
   for (std::size_t k = 0; k < size(); ++k) {
     if (!floor_touch_[k]) continue;
     const double ov = std::max(0.0, p_.radius[k] - p_.z[k]);
+    const double ks = pair_scale(p_.mass[k], c_.mu_ref).stiffness;
+    kn = c_.k_n * ks;
+    kt = c_.k_t * ks;
     e += 0.5 * kn * ov * ov + springs(floor_hist_[k], p_.radius[k]);
   }
   return e;

@@ -78,7 +78,11 @@ class DemSystem {
   /// Steps until time() >= t - 1e-9 dt (fixed dt: the end may pass t by less than dt).
   void advance_to(double t);
   /// Replaces k_n (k_t = 2/7 k_n follows) and dt; histories are kept (they are displacements).
+  /// The law (constants().mu_ref) is kept.
   void set_stiffness(double k_n, double dt);
+  /// Replaces the contact constants, law included (derive_constants for this system's grain
+  /// sizes); histories are kept. build_bed falls with a stiff constant k_n, then switches.
+  void set_contact(const ContactConstants& c);
   /// Restarts the clock at t0 (e.g. 0 after bed building); the state is unchanged and the
   /// acceleration is re-evaluated at t0.
   void reset_clock(double t0);

@@ -128,8 +128,15 @@ void for_candidates(const Grid& g, const Particles& p, std::size_t i, double Lx,
 }
 }  // namespace
 
-void build_pair_list(const Particles& p, double Lx, double Ly, double skin, int threads,
-                     const PairList& old, PairList& out) {
+PairList::Pair make_pair(const Particles& p, std::int32_t i, std::int32_t j, double sx,
+                         double sy, double mu_ref) {
+  const double mi = p.mass[i], mj = p.mass[j], ri = p.radius[i], rj = p.radius[j];
+  const PairScale sc = pair_scale(mi * mj / (mi + mj), mu_ref);
+  return PairList::Pair{i, j, sx, sy, sc.stiffness, sc.damping, ri * rj / (ri + rj)};
+}
+
+void build_pair_list(const Particles& p, double Lx, double Ly, double skin, double mu_ref,
+                     int threads, const PairList& old, PairList& out) {
   const std::size_t n = p.size();
   double rmax = 0;
   for (std::size_t k = 0; k < n; ++k) rmax = std::max(rmax, p.radius[k]);
@@ -147,16 +154,14 @@ void build_pair_list(const Particles& p, double Lx, double Ly, double skin, int 
     count[i + 1] = c;
   }
   for (std::size_t k = 0; k < n; ++k) count[k + 1] += count[k];
-  out.pairs.assign(count[n], PairList::Pair{0, 0, 0.0, 0.0, 0.0, 0.0});
+  out.pairs.assign(count[n], PairList::Pair{0, 0, 0.0, 0.0, 0.0, 0.0, 0.0});
 #pragma omp parallel for schedule(dynamic, 64) num_threads(threads)
   for (long ii = 0; ii < ln; ++ii) {
     const std::size_t i = static_cast<std::size_t>(ii);
     if (g.cell_of[i] < 0) continue;
     std::size_t w = count[i];
     for_candidates(g, p, i, Lx, Ly, skin, [&](std::int32_t j, double sx, double sy) {
-      const double mi = p.mass[i], mj = p.mass[j], ri = p.radius[i], rj = p.radius[j];
-      out.pairs[w++] = PairList::Pair{static_cast<std::int32_t>(i), j, sx, sy,
-                                      std::sqrt(mi * mj / (mi + mj)), ri * rj / (ri + rj)};
+      out.pairs[w++] = make_pair(p, static_cast<std::int32_t>(i), j, sx, sy, mu_ref);
     });
     std::sort(out.pairs.begin() + static_cast<long>(count[i]),
               out.pairs.begin() + static_cast<long>(count[i + 1]),

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "components/dem/contact_model.hpp"
+#include "components/dem/dem_params.hpp"
 #include "components/dem/particles.hpp"
 
 namespace tidesurf::dem {
@@ -17,7 +18,9 @@ struct PairList {
   struct Pair {
     std::int32_t i, j;  ///< particle indices, i < j
     double sx, sy;      ///< m, periodic image shift added to j's position
-    double sqrt_mu;     ///< sqrt(kg), sqrt of the reduced mass (dashpots), cached per pair
+    double ks;          ///< the pair's stiffness factor (PairScale), cached
+    double damp;        ///< the pair's dashpot factor (PairScale; sqrt of the reduced mass
+                        ///< for a constant k_n), cached
     double rr;          ///< m, R_i R_j / (R_i + R_j) (rolling/twisting lever), cached
   };
   /// Per-pair results of the last evaluation that particle j reads (particle i's share is
@@ -46,10 +49,15 @@ struct PairList {
 /// Builds the pair list of all non-lofted particles closer than R_i + R_j + skin (except pairs
 /// of two frozen particles), with
 /// positions already wrapped into [0, Lx) x [0, Ly). Histories (and touching flags) of pairs
-/// present in `old` are carried over; new pairs start with zero history.
+/// present in `old` are carried over; new pairs start with zero history. `mu_ref` sets the
+/// pairs' PairScale (ContactConstants::mu_ref).
 /// Throws std::invalid_argument when the box is narrower than 3 cells (2 R_max + skin each),
 /// where the minimum-image search would be ambiguous.
-void build_pair_list(const Particles& p, double Lx, double Ly, double skin, int threads,
-                     const PairList& old, PairList& out);
+void build_pair_list(const Particles& p, double Lx, double Ly, double skin, double mu_ref,
+                     int threads, const PairList& old, PairList& out);
+
+/// The cached constants of pair (i, j), as build_pair_list and the bed reader set them.
+PairList::Pair make_pair(const Particles& p, std::int32_t i, std::int32_t j, double sx,
+                         double sy, double mu_ref);
 
 }  // namespace tidesurf::dem

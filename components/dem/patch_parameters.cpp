@@ -21,10 +21,17 @@ void declare_patch_parameters(ParameterSet& p) {
   p.real("mu_r", "1", "1.05", "Rolling friction coefficient.").at_least(0);
   p.real("mu_t", "1", "1.3", "Twisting friction coefficient.").at_least(0);
   p.real("beta", "1", "0.7", "Shape parameter (contact radius / R_r) of rolling and twisting.").above(0);
+  p.choice("contact_law", {"constant_stiffness", "seed_table"}, "constant_stiffness",
+           "constant_stiffness: one k_n for every pair (expected_speed's overlap rule, or k_n). seed_table: k_n "
+           "proportional to the reduced mass and C_t = C_n, which reproduces the seed's Table 1 (C_n = C_t in "
+           "[9.78, 263] kg/s): one natural frequency for every pair, dt ~7 ms (docs/dem.md \"The seed's contact\").");
+  p.real("seed_damping_min", "kg/s", "9.78 kg/s",
+         "seed_table: C_n = C_t of two smallest grains (the table's lower end); sets the common natural frequency.")
+      .above(0);
   p.real("expected_speed", "m/s", "0.02 m/s", "Largest expected impact speed, for the overlap rule of k_n.").above(0);
   p.real("max_overlap", "1", "0.01", "Overlap allowed at the expected speed, fraction of the smallest radius.")
       .range(1e-5, 0.2);
-  p.real("k_n", "N/m", "0 N/m", "Normal stiffness (0: from the overlap rule).").at_least(0);
+  p.real("k_n", "N/m", "0 N/m", "Normal stiffness (0: from the overlap rule; seed_table: of two smallest grains, 0: from seed_damping_min).").at_least(0);
   p.real("steps_per_collision", "1", "30", "N in dt = (pi/N) sqrt(mu_min/k_n).").at_least(5);
   p.real("dt", "s", "0 s", "Timestep (0: from the rule above).").at_least(0);
   p.real("tilt_time", "h", "4 h", "Time over which the acceleration turns from the bed normal to the facet's.").at_least(0);
@@ -70,6 +77,8 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
   P.params.mu_r = p.real("mu_r");
   P.params.mu_t = p.real("mu_t");
   P.params.beta = p.real("beta");
+  P.params.contact_law = dem::parse_contact_law(p.string("contact_law"));
+  P.params.seed_damping_min = p.real("seed_damping_min");
   P.params.expected_speed = p.real("expected_speed");
   P.params.max_overlap_fraction = p.real("max_overlap");
   P.params.k_n = p.real("k_n");

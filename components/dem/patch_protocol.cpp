@@ -23,6 +23,8 @@ void add_params(Digest& d, const DemParams& p) {
                    p.max_overlap_fraction, p.k_n, p.steps_per_collision, p.dt, p.skin})
     d.add_value(v);
   d.add_value(static_cast<std::uint64_t>(p.floor));
+  d.add(to_string(p.contact_law));
+  d.add_value(p.seed_damping_min);
 }
 
 // Slope (rad) of a patch-frame acceleration: its angle from the inward normal -z.

@@ -5,6 +5,8 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
+#include <utility>
+#include <vector>
 
 #include "components/dem/contact_model.hpp"
 #include "components/dem/dem_params.hpp"
@@ -20,17 +22,32 @@ namespace {
 
 /// Head-on collision of spheres of radii r1, r2 at closing speed v; returns the measured
 /// restitution (separation speed / approach speed).
-double binary_restitution(double eps, double r1, double r2, double v, double N = 30) {
+double binary_restitution(double eps, double r1, double r2, double v, double N = 30,
+                          ContactLaw law = ContactLaw::constant_stiffness, long* steps = nullptr) {
   DemParams p = free_space_params(eps, v);
   p.steps_per_collision = N;
+  p.contact_law = law;
   p.mu_s = 0.0;  // head-on: no tangential motion anyway; keep the test purely normal
   const double gap = 0.3 * v * 1e-3;  // tiny gap: contact starts after a few steps
-  DemSystem s(p, {r1, r2}, {Vec3(1.0, 2.0, 1.0), Vec3(1.0 + r1 + r2 + gap, 2.0, 1.0)}, 3000.0);
+  std::vector<double> radii = {r1, r2};
+  std::vector<Vec3> pos = {Vec3(1.0, 2.0, 1.0), Vec3(1.0 + r1 + r2 + gap, 2.0, 1.0)};
+  if (law == ContactLaw::seed_table) {  // the table's reference pair is the smallest grains'
+    radii.push_back(0.0596);
+    pos.push_back(Vec3(3.0, 0.5, 3.0));  // far from both: a spectator
+  }
+  DemSystem s(p, radii, pos, 3000.0);
   s.set_velocity(0, Vec3(0.5 * v, 0, 0));
   s.set_velocity(1, Vec3(-0.5 * v, 0, 0));
+  const long before = s.steps_taken();
   run_through_contact(s, 0, 1, 100000);
+  if (steps) *steps = s.steps_taken() - before;
   return (s.velocity(1).x() - s.velocity(0).x()) / v;
 }
+
+/// The seed's grains: radii 5.96 and 17.86 cm, grain density 4.0 g/cm^3 (2.2 g/cm^3 bulk at
+/// the paper's 45 % porosity), masses of the smallest and largest grain.
+constexpr double kSeedRmin = 0.0596, kSeedRmax = 0.1786, kSeedRho = 4000.0;
+double sphere_mass(double r) { return kSeedRho * 4.0 / 3.0 * constants::pi * r * r * r; }
 
 }  // namespace
 
@@ -155,15 +172,19 @@ TEST(DemContact, CommonCaseMatchesTheFullLawBitForBitAndFlagsEveryRareBranch) {
         }
       h0.q = range(-1, 1) * std::pow(10.0, range(-12, -6));
     }
-    const double sqrt_mu = std::sqrt(range(1.0, 20.0)), Rr = range(0.03, 0.09);
+    // Every other contact with the seed table's per-pair stiffness (k ~ mu, mu_ref 1.8 kg).
+    const double mu = range(1.0, 20.0), Rr = range(0.03, 0.09);
+    const PairScale ps = pair_scale(mu, trial % 2 ? 0.0 : 1.8);
     const bool edges = uniform() < 0.9, was = uniform() < 0.8;
     ContactHistory hc = h0, hf = h0;
     double Fc[3], Mc[3], Ff[3], Mf[3];
     bool flagged = false, unused = false;
     const double rc =
-        contact_kernel_t<true>(c, n, x, vrel, wrel, sqrt_mu, Rr, edges, was, hc, Fc, Mc, flagged);
+        contact_kernel_t<true>(c, n, x, vrel, wrel, ps.stiffness, ps.damping, Rr, edges, was, hc, Fc,
+                               Mc, flagged);
     const double rf =
-        contact_kernel_t<false>(c, n, x, vrel, wrel, sqrt_mu, Rr, edges, was, hf, Ff, Mf, unused);
+        contact_kernel_t<false>(c, n, x, vrel, wrel, ps.stiffness, ps.damping, Rr, edges, was, hf, Ff,
+                                Mf, unused);
     if (flagged) {
       ++rare;
       (edges && edge_fraction(x, n[0] * vrel[0] + n[1] * vrel[1] + n[2] * vrel[2], c.dt, was) > 0
@@ -185,4 +206,74 @@ TEST(DemContact, CommonCaseMatchesTheFullLawBitForBitAndFlagsEveryRareBranch) {
   EXPECT_GT(rare_edges, 100);
   EXPECT_GT(rare_other, 1000);
   std::printf("common %d, rare %d (edge %d, other %d)\n", common, rare, rare_edges, rare_other);
+}
+
+// Kim et al. 2023, Table 1: "For any 2-particle interaction: C_n = C_t in [9.78, 263] kg/s".
+// The table's ends are the two smallest and the two largest grains; their ratio 26.9 is the
+// mass ratio (17.86/5.96)^3, so C ~ mu and k_n ~ mu (docs/dem.md "The seed's contact").
+TEST(DemContact, SeedTableGivesTheTablesDampingForTheExtremePairs) {
+  DemParams p;
+  p.contact_law = ContactLaw::seed_table;
+  const double m_min = sphere_mass(kSeedRmin), m_max = sphere_mass(kSeedRmax);
+  const ContactConstants c = derive_constants(p, kSeedRmin, kSeedRmax, m_min, m_max);
+  auto damping = [&](double mu, double alpha) { return alpha * pair_scale(mu, c.mu_ref).damping; };
+  const double small = 0.5 * m_min, large = 0.5 * m_max;
+  EXPECT_NEAR(damping(small, c.alpha_n), 9.78, 0.005);   // C_n, 3 digits
+  EXPECT_NEAR(damping(small, c.alpha_t), 9.78, 0.005);   // C_t = C_n
+  EXPECT_NEAR(damping(large, c.alpha_n), 263.0, 0.5);
+  EXPECT_NEAR(damping(large, c.alpha_t), 263.0, 0.5);
+  // zeta = 0.1869 for eps = 0.55; w0 = 9.78 / (2 zeta mu_min) = 14.7 rad/s for every pair;
+  // k_n 386 N/m (two smallest) to 10,390 N/m (two largest); dt = (pi/30)/w0 = 7.1 ms.
+  EXPECT_NEAR(damping_ratio(0.55), 0.1869, 5e-5);
+  const double w0 = std::sqrt(c.k_n / c.mu_ref);
+  EXPECT_NEAR(w0, 14.75, 0.01);
+  EXPECT_NEAR(c.k_n, 386.0, 1.0);
+  EXPECT_NEAR(c.k_n * pair_scale(large, c.mu_ref).stiffness, 10390.0, 30.0);
+  EXPECT_NEAR(c.dt, constants::pi / 30.0 / w0, 1e-12);
+  EXPECT_NEAR(c.dt, 7.10e-3, 0.01e-3);
+  // A constant k_n would give a ratio of only sqrt(26.9) = 5.2 between the table's ends.
+  EXPECT_NEAR(damping(large, c.alpha_n) / damping(small, c.alpha_n), m_max / m_min, 1e-9);
+  EXPECT_NEAR(pair_scale(large, 0.0).damping / pair_scale(small, 0.0).damping,
+              std::sqrt(m_max / m_min), 1e-9);
+  EXPECT_THROW(parse_contact_law("seed"), std::invalid_argument);
+  EXPECT_EQ(parse_contact_law(to_string(ContactLaw::seed_table)), ContactLaw::seed_table);
+}
+
+// The table's contact rebounds with eps_n = 0.55 for small-small, large-large and small-large
+// pairs (each pair's own k and C), and every pair's contact lasts the same time,
+// pi / (w0 sqrt(1 - zeta^2)) = 0.217 s, about 30.5 steps: one natural frequency. 1 % as for
+// the constant law (the same integrator and edge-step correction).
+TEST(DemContact, SeedTableRestitutionForSmallLargeAndMixedPairs) {
+  const double v = 0.005;  // a grain sliding a few cm at Apophis' gravity
+  long steps_ref = -1;
+  for (auto [r1, r2] : {std::pair{kSeedRmin, kSeedRmin}, std::pair{kSeedRmax, kSeedRmax},
+                        std::pair{kSeedRmin, kSeedRmax}}) {
+    long steps = 0;
+    const double e = binary_restitution(0.55, r1, r2, v, 30, ContactLaw::seed_table, &steps);
+    EXPECT_NEAR(e, 0.55, 0.01 * 0.55) << "radii " << r1 << ", " << r2;
+    if (steps_ref < 0) steps_ref = steps;
+    EXPECT_NEAR(static_cast<double>(steps), static_cast<double>(steps_ref), 1.0)
+        << "contact length in steps, radii " << r1 << ", " << r2;
+  }
+  EXPECT_NEAR(static_cast<double>(steps_ref), 30.5, 2.0);
+}
+
+// On the floor (mu = m) the table's law has the same frequency and restitution.
+TEST(DemContact, SeedTableGrainOnTheFloorReboundsWithEpsN) {
+  for (double R : {kSeedRmin, kSeedRmax}) {
+    DemParams p = free_space_params(0.55, 0.005);
+    p.contact_law = ContactLaw::seed_table;
+    p.floor = true;
+    p.mu_s = 0.0;
+    // The smallest grain (the table's reference) far away, at rest above the floor.
+    DemSystem s(p, {R, kSeedRmin}, {Vec3(1.0, 1.0, R + 1e-6), Vec3(3.0, 3.0, 1.0)}, kSeedRho);
+    s.set_velocity(0, Vec3(0, 0, -0.005));
+    bool touched = false;
+    for (int k = 0; k < 100000; ++k) {
+      s.step();
+      if (s.floor_contact_count()) touched = true;
+      if (touched && !s.floor_contact_count()) break;
+    }
+    EXPECT_NEAR(s.velocity(0).z() / 0.005, 0.55, 0.01 * 0.55) << "R = " << R;
+  }
 }

@@ -70,6 +70,37 @@ TEST(DemEngine, ResultsDoNotDependOnThreadCount) {
   expect_identical(one, two);
 }
 
+// The seed table's law (k_n ~ reduced mass) through a checkpoint: the per-pair constants are
+// rebuilt from the file's reference mass, and the run goes on bit for bit. A stiffer table
+// (C_min 300 kg/s: w0 ~ 1000 rad/s) keeps this strongly driven column's overlaps small.
+TEST(DemEngine, SeedTableCheckpointResumeIsBitIdentical) {
+  auto seed_column = []() {
+    DemSystem s = falling_column();
+    DemParams p = s.params();
+    p.contact_law = ContactLaw::seed_table;
+    p.seed_damping_min = 300.0;
+    const ContactConstants& c = s.constants();
+    s.set_contact(derive_constants(p, c.r_min, c.r_max, c.m_min, c.m_max));
+    return s;
+  };
+  const long T = 4000;
+  DemSystem straight = seed_column();
+  ASSERT_GT(straight.constants().mu_ref, 0.0);
+  straight.step(2 * T);
+  DemSystem first = seed_column();
+  first.step(T);
+  const std::string path = ::testing::TempDir() + "dem_resume_seed.bin";
+  first.save(path);
+  DemSystem resumed = DemSystem::load(path);
+  EXPECT_EQ(resumed.constants().mu_ref, first.constants().mu_ref);
+  EXPECT_EQ(resumed.params().contact_law, ContactLaw::seed_table);
+  resumed.set_acceleration(column_field);
+  resumed.step(T);
+  ASSERT_GT(straight.contact_count(), 40u);  // the test exercised contacts
+  expect_identical(straight, resumed);
+  std::remove(path.c_str());
+}
+
 TEST(DemEngine, CheckpointResumeIsBitIdentical) {
   const long T = 8000;
   DemSystem straight = falling_column();

@@ -1,0 +1,174 @@
+// Failure angle of the protocol's tilted bed (issue 15, docs/dem.md "Failure angle at the
+// seed's tilt rate"): build a bed with build_bed (the patch's own builder), then turn the
+// acceleration from -z towards +x at a constant rate, as the protocol's tilt does, and record
+// the fraction of grains displaced by more than `threshold` R since the tilt began.
+//
+//   failure_angle KEY=VALUE ...   (defaults in brackets)
+//     contact=seed_table|<expected speed in m/s>  [seed_table]
+//     box=<m> [4]  count=<grains> [1785]  seed=<n> [1]  g=<m/s^2> [1e-4]
+//     floor=flat|rough [flat]   rough: the grains whose centre is below R_max are frozen
+//     rate=<deg/h> [10] (the seed's 4 h to a 40 deg slope)   max=<deg> [50]
+//     threshold=<R> [0.5]   out=<csv to append the result row to> []
+//     cache=<folder for built beds> [out/failure_angle_beds]
+//
+// Prints a line per 0.5 deg (tilt, moved fraction, kinetic energy / (M g R_min)) and at the
+// end the tilt at which the moved fraction first exceeded 2 %, 10 % and 50 %. Time per run
+// on one core: ~5 min for the default (seed contact, 4 x 4 m), 5x that at contact=0.006.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "components/dem/bed_builder.hpp"
+#include "components/dem/dem_system.hpp"
+#include "framework/digest.hpp"
+
+using namespace tidesurf;
+using namespace tidesurf::dem;
+
+namespace {
+
+std::map<std::string, std::string> parse_args(int argc, char** argv) {
+  std::map<std::string, std::string> a = {
+      {"contact", "seed_table"}, {"box", "4"},   {"count", "1785"}, {"seed", "1"},
+      {"g", "1e-4"},             {"floor", "flat"}, {"rate", "10"},  {"max", "50"},
+      {"threshold", "0.5"},      {"out", ""},    {"cache", "out/failure_angle_beds"}};
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || !a.count(s.substr(0, eq))) {
+      std::fprintf(stderr, "failure_angle: bad argument '%s' (KEY=VALUE; keys:", argv[i]);
+      for (const auto& [k, v] : a) std::fprintf(stderr, " %s", k.c_str());
+      std::fprintf(stderr, ")\n");
+      std::exit(2);
+    }
+    a[s.substr(0, eq)] = s.substr(eq + 1);
+  }
+  return a;
+}
+
+double number(const std::map<std::string, std::string>& a, const std::string& key) {
+  char* end = nullptr;
+  const double v = std::strtod(a.at(key).c_str(), &end);
+  if (end == a.at(key).c_str() || *end != '\0' || !std::isfinite(v)) {
+    std::fprintf(stderr, "failure_angle: %s=%s is not a number\n", key.c_str(), a.at(key).c_str());
+    std::exit(2);
+  }
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto a = parse_args(argc, argv);
+  DemParams p;
+  p.Lx = p.Ly = number(a, "box");
+  if (a.at("contact") == "seed_table") {
+    p.contact_law = ContactLaw::seed_table;
+  } else {
+    p.expected_speed = number(a, "contact");
+  }
+  BedSpec spec;
+  spec.count = static_cast<std::size_t>(number(a, "count"));
+  const auto seed = static_cast<std::uint64_t>(number(a, "seed"));
+  const double g = number(a, "g"), rate = number(a, "rate") * constants::pi / 180.0 / 3600.0;
+  const double max_rad = number(a, "max") * constants::pi / 180.0;
+  const double threshold = number(a, "threshold");
+  const bool rough = a.at("floor") == "rough";
+  if (!rough && a.at("floor") != "flat") {
+    std::fprintf(stderr, "failure_angle: floor=%s: use flat or rough\n", a.at("floor").c_str());
+    return 2;
+  }
+  spec.stage_gravity.back() = g;
+
+  // Beds are cached by what shapes them (build_bed is deterministic from these).
+  Digest d;
+  for (double v : {p.Lx, p.expected_speed, g}) d.add_value(v);
+  d.add(a.at("contact"));
+  d.add_value(static_cast<std::uint64_t>(spec.count));
+  d.add_value(seed);
+  const std::string cache = a.at("cache");
+  std::filesystem::create_directories(cache);
+  const std::string bed_path = cache + "/bed_" + d.hex() + ".bin";
+  const auto t0 = std::chrono::steady_clock::now();
+  DemSystem s = [&]() {
+    if (std::filesystem::exists(bed_path)) return DemSystem::load(bed_path);
+    BedReport rep;
+    DemSystem b = build_bed(p, spec, seed, &rep);
+    std::printf("# bed built: %zu grains, porosity %.3f, bulk %.0f kg/m^3, depth %.3f m, "
+                "coordination %.2f, %s\n",
+                b.size(), rep.porosity, rep.bulk_density, rep.depth, rep.coordination,
+                rep.at_rest() ? "at rest" : "NOT at rest");
+    b.save(bed_path);
+    return b;
+  }();
+  const BedReport bed = measure_bed(s);
+  const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::size_t frozen = 0;
+  if (rough) frozen = s.freeze_below(s.constants().r_max);
+  std::printf("# %s, box %.2f m, %zu grains (%zu frozen as the floor), seed %llu, g %.3g, "
+              "k_n %.4g N/m, dt %.4g s, depth %.3f m, porosity %.3f\n",
+              a.at("contact").c_str(), p.Lx, s.size(), frozen,
+              static_cast<unsigned long long>(seed), g, s.k_n(), s.dt(), bed.depth, bed.porosity);
+
+  s.set_threads(1);
+  s.reset_clock(0.0);
+  s.mark_reference();
+  s.set_acceleration([=](double t) {
+    const double th = std::min(rate * t, max_rad);
+    return Vec3(g * std::sin(th), 0.0, -g * std::cos(th));
+  });
+  double M = 0;
+  std::size_t mobile = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    M += s.mass(i);
+    mobile += s.particles().frozen[i] ? 0 : 1;
+  }
+  const double levels[3] = {0.02, 0.10, 0.50};
+  double crossed[3] = {NAN, NAN, NAN};
+  const double step_rad = 0.5 * constants::pi / 180.0;
+  std::printf("# deg moved_frac KE_over_MgRmin\n");
+  std::string stopped;
+  try {
+    for (double th = step_rad; th <= max_rad + 1e-12; th += step_rad) {
+      s.advance_to(th / rate);
+      std::size_t moved = 0;
+      for (std::size_t i = 0; i < s.size(); ++i)
+        if (!s.particles().frozen[i] && s.displacement(i).norm() > threshold * s.radius(i)) ++moved;
+      const double f = static_cast<double>(moved) / static_cast<double>(mobile);
+      const double deg = th * 180.0 / constants::pi;
+      for (int k = 0; k < 3; ++k)
+        if (std::isnan(crossed[k]) && f > levels[k]) crossed[k] = deg;
+      std::printf("%.2f %.4f %.3e\n", deg, f, s.kinetic_energy() / (M * g * s.constants().r_min));
+      std::fflush(stdout);
+      if (!std::isnan(crossed[2])) break;  // the bed has failed: the rest is the slide
+    }
+  } catch (const DemStabilityError& e) {
+    stopped = e.what();
+    std::printf("# stopped: %s\n", e.what());
+  }
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf("# failure angle (moved > %.2g R): 2 %% at %.2f deg, 10 %% at %.2f deg, 50 %% at %.2f deg; "
+              "%.0f s wall (bed %.0f s)\n",
+              threshold, crossed[0], crossed[1], crossed[2], wall, build_s);
+  if (!a.at("out").empty()) {
+    const bool fresh = !std::filesystem::exists(a.at("out"));
+    std::ofstream o(a.at("out"), std::ios::app);
+    if (fresh)
+      o << "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,"
+           "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped\n";
+    char row[512];
+    std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d\n",
+                  a.at("contact").c_str(), p.Lx, s.size(), a.at("floor").c_str(),
+                  static_cast<unsigned long long>(seed), g, number(a, "rate"), bed.depth,
+                  bed.porosity, bed.coordination, s.k_n(), s.dt(), crossed[0], crossed[1],
+                  crossed[2], wall, stopped.empty() ? 0 : 1);
+    o << row;
+  }
+  return 0;
+}
