@@ -61,11 +61,11 @@ void write_moved_csv(const std::string& path, const std::vector<MovedRow>& rows)
   std::string tmp = path + ".tmp";
   {
     std::ofstream f(tmp);
-    f << "t_s,moved_count,max_displacement_m,kinetic_energy_J\n";
-    char buf[128];
+    f << "t_s,moved_count,max_displacement_m,kinetic_energy_J,moving_count\n";
+    char buf[160];
     for (const auto& r : rows) {
-      std::snprintf(buf, sizeof buf, "%.10g,%ld,%.9g,%.9g\n", r.t, r.moved, r.max_displacement, r.kinetic_energy);
-      f << buf;
+      std::snprintf(buf, sizeof buf, "%.10g,%ld,%.9g,%.9g,", r.t, r.moved, r.max_displacement, r.kinetic_energy);
+      f << buf << (r.moving < 0 ? std::string("nan") : std::to_string(r.moving)) << '\n';
     }
   }
   fs::rename(tmp, path);
@@ -73,32 +73,82 @@ void write_moved_csv(const std::string& path, const std::vector<MovedRow>& rows)
 
 namespace {
 
-std::vector<MovedRow> read_rows(const std::string& path) {
+std::vector<std::string> split_commas(const std::string& line) {
+  std::vector<std::string> out;
+  std::stringstream ss(line);
+  std::string field;
+  while (std::getline(ss, field, ',')) out.push_back(field);
+  return out;
+}
+
+bool parse_number(const std::string& s, double* v) {
+  char* end = nullptr;
+  *v = std::strtod(s.c_str(), &end);
+  return end != s.c_str() && *end == '\0';
+}
+
+}  // namespace
+
+std::vector<MovedRow> read_moved_csv(const std::string& path) {
   std::vector<MovedRow> rows;
   std::ifstream f(path);
   std::string line;
-  std::getline(f, line);
+  if (!std::getline(f, line)) return rows;
+  // Column positions by name: files of every version (moving_count came later) read back.
+  const auto header = split_commas(line);
+  auto column = [&](const char* name) {
+    const auto it = std::find(header.begin(), header.end(), name);
+    return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+  };
+  const int ct = column("t_s"), cm = column("moved_count"), cd = column("max_displacement_m"),
+            ck = column("kinetic_energy_J"), cv = column("moving_count");
+  if (ct < 0 || cm < 0 || cd < 0 || ck < 0) return rows;
   while (std::getline(f, line)) {
+    const auto fields = split_commas(line);
+    auto get = [&](int c, double* v) { return c >= 0 && c < static_cast<int>(fields.size()) && parse_number(fields[c], v); };
+    double t, moved, dmax, ke, moving;
+    if (!get(ct, &t) || !get(cm, &moved) || !get(cd, &dmax) || !get(ck, &ke)) continue;
     MovedRow r;
-    if (std::sscanf(line.c_str(), "%lf,%ld,%lf,%lf", &r.t, &r.moved, &r.max_displacement, &r.kinetic_energy) == 4)
-      rows.push_back(r);
+    r.t = t;
+    r.moved = static_cast<long>(moved);
+    r.max_displacement = dmax;
+    r.kinetic_energy = ke;
+    r.moving = get(cv, &moving) && std::isfinite(moving) ? static_cast<long>(moving) : -1;
+    rows.push_back(r);
   }
   return rows;
 }
 
-MovedRow measure(const DemSystem& s, double threshold) {
+std::vector<std::pair<std::string, double>> moving_summary(const std::vector<MovedRow>& rows) {
+  const MovedRow* peak = nullptr;
+  for (const auto& r : rows) {
+    if (r.moving < 0) return {};
+    if (!peak || r.moving > peak->moving) peak = &r;
+  }
+  if (!peak) return {};
+  std::vector<std::pair<std::string, double>> out{{"peak_moving_count", static_cast<double>(peak->moving)}};
+  if (peak->moving > 0) out.emplace_back("peak_moving_t_s", peak->t);
+  return out;
+}
+
+MotionRecorder::MotionRecorder(const DemSystem& s, double threshold) : threshold_(threshold), last_(s.size()) {
+  for (std::size_t i = 0; i < s.size(); ++i) last_[i] = s.displacement(i);
+}
+
+MovedRow MotionRecorder::record(const DemSystem& s) {
   MovedRow r;
   r.t = s.time();
   r.kinetic_energy = s.kinetic_energy();
   for (std::size_t i = 0; i < s.size(); ++i) {
-    double d = s.displacement(i).norm();
-    r.max_displacement = std::max(r.max_displacement, d);
-    r.moved += d > threshold * s.radius(i);
+    const Vec3 d = s.displacement(i);
+    const double limit = threshold_ * s.radius(i);
+    r.max_displacement = std::max(r.max_displacement, d.norm());
+    r.moved += d.norm() > limit;
+    r.moving += (d - last_[i]).norm() > limit;
+    last_[i] = d;
   }
   return r;
 }
-
-}  // namespace
 
 std::string bed_key(const PatchProtocol& p) {
   Digest d;
@@ -204,7 +254,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   DemSystem sys = [&]() -> DemSystem {
     if (fs::exists(enc_ckpt) && fs::exists(enc_rows)) {
       run.notes += "resumed from " + enc_ckpt + "; ";
-      run.rows = read_rows(enc_rows);
+      run.rows = read_moved_csv(enc_rows);
       // The settled state is the tilted bed's (normally still in the cache).
       if (fs::exists(tilted_path)) run.settled_kinetic_energy = DemSystem::load(tilted_path).kinetic_energy();
       DemSystem s = DemSystem::load(enc_ckpt);
@@ -299,12 +349,16 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   if (P.threads > 0) sys.set_threads(P.threads);
   sys.set_quiescent_skip(P.quiescent);
   sys.set_self_gravity(P.self_gravity);
-  if (run.rows.empty()) {
+  const bool fresh = run.rows.empty();
+  if (fresh) {
     // Fresh encounter: the clock is the tape's, displacements count from here.
     sys.reset_clock(t0);
     sys.mark_reference();
-    run.rows.push_back(measure(sys, P.threshold));
   }
+  // The state here is the previous record: the encounter start, or the resumed checkpoint
+  // (saved at a record time), so a resumed run counts the same grains moving.
+  MotionRecorder recorder(sys, P.threshold);
+  if (fresh) run.rows.push_back(recorder.record(sys));
   sys.set_acceleration(encounter);
   // Record times are fixed from t0, so a resumed run records at the same times.
   auto last_save = Clock::now();
@@ -313,7 +367,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   while (sys.time() < t1 - 1e-9 * std::max(1.0, std::fabs(t1))) {
     double next = std::min(t1, t0 + (std::floor((sys.time() - t0) / P.record_interval + 1e-9) + 1) * P.record_interval);
     sys.advance_to(next);
-    run.rows.push_back(measure(sys, P.threshold));
+    run.rows.push_back(recorder.record(sys));
     if (cb.snapshot) cb.snapshot(sys.time(), sys, start);
     if (cb.progress) cb.progress((P.tilt_time + P.settle_time + sys.time() - t0) / total, "encounter");
     double minutes = std::chrono::duration<double>(Clock::now() - last_save).count() / 60.0;

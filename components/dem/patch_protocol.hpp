@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "components/dem/bed_builder.hpp"
@@ -43,11 +44,31 @@ struct PatchProtocol {
   int threads = 0;
 };
 
+/// One record of the encounter (a row of moved.csv). Both counts use the protocol's
+/// significance threshold (|d| > threshold R, every grain of the bed, any depth).
 struct MovedRow {
   double t = 0;            ///< s from the epoch (tape time)
   long moved = 0;          ///< particles with |d| > threshold R since the encounter start
   double max_displacement = 0;  ///< m
   double kinetic_energy = 0;    ///< J
+  /// Particles moving at this record: displaced by more than threshold R since the previous
+  /// record (one record_interval; 0 at the encounter start). -1: not known (a row read back
+  /// from a moved.csv written before this column existed; written as "nan").
+  long moving = 0;
+};
+
+/// Measures the rows of moved.csv. It keeps each grain's displacement at the previous record,
+/// so "moving" compares two records; built from a system, that system's state is the
+/// previous record (the encounter start, or the checkpoint a resumed run starts from).
+class MotionRecorder {
+ public:
+  MotionRecorder(const DemSystem& s, double threshold);
+  /// The row at s.time(); s's state becomes the previous record.
+  MovedRow record(const DemSystem& s);
+
+ private:
+  double threshold_;
+  std::vector<Vec3> last_;  ///< displacement since the encounter start at the previous record
 };
 
 struct PatchRun {
@@ -88,8 +109,20 @@ struct PatchCallbacks {
 PatchRun run_patch(const PatchProtocol& protocol, const std::function<Vec3(double)>& encounter, double t0, double t1,
                    const std::string& work_dir, const PatchCallbacks& callbacks = {});
 
-/// moved.csv: t_s,moved_count,max_displacement_m,kinetic_energy_J (written atomically).
+/// moved.csv: t_s,moved_count,max_displacement_m,kinetic_energy_J,moving_count (written
+/// atomically). moving_count is last so that readers of the older four columns by position
+/// still read them; an unknown moving count (MovedRow::moving < 0) is written "nan".
 void write_moved_csv(const std::string& path, const std::vector<MovedRow>& rows);
+
+/// Reads a moved.csv (or an encounter checkpoint's rows) by its header's column names: the
+/// four columns of every version, and moving_count when present (else, or "nan", -1).
+/// Lines that do not parse are skipped (a checkpoint's rows end wherever a kill left them).
+std::vector<MovedRow> read_moved_csv(const std::string& path);
+
+/// The record with the most grains moving, for result.json: {"peak_moving_count", n} and,
+/// when n > 0, {"peak_moving_t_s", t} (the earliest record with n). Empty when any row's
+/// moving count is unknown (a run resumed from rows written before the column existed).
+std::vector<std::pair<std::string, double>> moving_summary(const std::vector<MovedRow>& rows);
 
 /// Stable hex digest of everything that determines a bed (for cache file names).
 std::string bed_key(const PatchProtocol& protocol);

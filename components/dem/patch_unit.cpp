@@ -189,6 +189,7 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
   j["frozen_count"] = static_cast<long>(run.frozen);
   j["settled_kinetic_energy_J"] = run.settled_kinetic_energy;
   j["final_kinetic_energy_J"] = run.rows.empty() ? 0.0 : run.rows.back().kinetic_energy;
+  for (const auto& [name, value] : dem::moving_summary(run.rows)) j[name] = value;  // the record with the most grains moving
   Json& bed = j["bed"];
   bed["porosity"] = run.bed.porosity;
   bed["bulk_density_kgpm3"] = run.bed.bulk_density;
