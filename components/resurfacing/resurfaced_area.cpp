@@ -146,6 +146,108 @@ double disc_overlap_area(double r1, double r2, double s) {
   return r1 * r1 * std::acos(a1) + r2 * r2 * std::acos(a2) - 0.5 * std::sqrt(std::max(0.0, k));
 }
 
+namespace {
+
+// Green's theorem: the counter-clockwise arc of circle c from angle a to b contributes
+// 1/2 \oint (x dy - y dx) to the area it bounds.
+double arc_area_term(const Disc& c, double a, double b) {
+  return 0.5 * (c.r * c.r * (b - a) + c.r * (c.x * (std::sin(b) - std::sin(a)) - c.y * (std::cos(b) - std::cos(a))));
+}
+
+using Arcs = std::vector<std::pair<double, double>>;  // angle intervals on a circle, in [0, 2 pi]
+
+// The arc of circle c inside disc q, appended to `out` (split at angle 0 if it wraps).
+// Returns false when c lies wholly inside q.
+bool arc_inside(const Disc& c, const Disc& q, Arcs& out) {
+  const double dx = q.x - c.x, dy = q.y - c.y, s = std::hypot(dx, dy);
+  if (s + c.r <= q.r) return false;                       // c inside q: all of it
+  if (s >= c.r + q.r || s + q.r <= c.r) return true;      // apart, or q inside c: none of it
+  const double base = std::atan2(dy, dx);
+  const double half = std::acos(std::clamp((c.r * c.r + s * s - q.r * q.r) / (2.0 * c.r * s), -1.0, 1.0));
+  double lo = base - half - 2.0 * kPi * std::floor((base - half) / (2.0 * kPi));
+  const double hi = lo + 2.0 * half;
+  if (hi <= 2.0 * kPi) {
+    out.emplace_back(lo, hi);
+  } else {
+    out.emplace_back(lo, 2.0 * kPi);
+    out.emplace_back(0.0, hi - 2.0 * kPi);
+  }
+  return true;
+}
+
+// Sorted, disjoint union of the intervals.
+Arcs merged(Arcs a) {
+  std::sort(a.begin(), a.end());
+  Arcs out;
+  for (const auto& iv : a) {
+    if (!out.empty() && iv.first <= out.back().second)
+      out.back().second = std::max(out.back().second, iv.second);
+    else
+      out.push_back(iv);
+  }
+  return out;
+}
+
+double arcs_area_term(const Disc& c, const Arcs& arcs) {
+  double sum = 0.0;
+  for (const auto& [lo, hi] : arcs) sum += arc_area_term(c, lo, hi);
+  return sum;
+}
+
+// The parts of `keep` (sorted, disjoint) outside `cut` (sorted, disjoint).
+Arcs minus(const Arcs& keep, const Arcs& cut) {
+  Arcs out;
+  for (auto [lo, hi] : keep) {
+    for (const auto& [clo, chi] : cut) {
+      if (chi <= lo || clo >= hi) continue;
+      if (clo > lo) out.emplace_back(lo, clo);
+      lo = std::max(lo, chi);
+      if (lo >= hi) break;
+    }
+    if (lo < hi) out.emplace_back(lo, hi);
+  }
+  return out;
+}
+
+}  // namespace
+
+double disc_area_covered_by_union(const Disc& a_in, const std::vector<Disc>& others) {
+  // In a frame centred on a (Green's theorem sums terms of order r x; small x keeps them
+  // from cancelling). The discs that reach into a, each once; one that contains a covers all.
+  const Disc a{0.0, 0.0, a_in.r};
+  std::vector<Disc> local;
+  local.reserve(others.size());
+  for (const Disc& o_in : others) {
+    const Disc o{o_in.x - a_in.x, o_in.y - a_in.y, o_in.r};
+    const double s = std::hypot(o.x, o.y);
+    if (s >= a.r + o.r) continue;
+    if (s + a.r <= o.r) return kPi * a.r * a.r;
+    const bool twin = std::any_of(local.begin(), local.end(), [&](const Disc& q) {
+      return q.x == o.x && q.y == o.y && q.r == o.r;
+    });
+    if (!twin) local.push_back(o);
+  }
+  if (local.empty()) return 0.0;
+  std::vector<const Disc*> near;
+  for (const Disc& o : local) near.push_back(&o);
+  // The boundary of a ∩ (union of near), counter-clockwise: the arcs of a inside some other
+  // disc, and the arcs of each other disc inside a and outside all the rest.
+  Arcs on_a;
+  for (const Disc* q : near) arc_inside(a, *q, on_a);
+  double area = arcs_area_term(a, merged(on_a));
+  const Arcs whole{{0.0, 2.0 * kPi}};
+  for (const Disc* o : near) {
+    Arcs in_a;
+    if (!arc_inside(*o, a, in_a)) in_a = whole;  // o inside a: all of its circle
+    Arcs cover;
+    bool buried = false;
+    for (const Disc* q : near)
+      if (q != o && !arc_inside(*o, *q, cover)) buried = true;  // o inside another disc
+    if (!buried) area += arcs_area_term(*o, minus(merged(in_a), merged(cover)));
+  }
+  return std::clamp(area, 0.0, kPi * a.r * a.r);
+}
+
 double revealed_sphere_area(double radius, double distance) {
   const double phi = std::min(std::abs(distance) / radius, kPi);
   return 0.5 * kPi * radius * radius * (1.0 - std::cos(phi));
@@ -329,6 +431,29 @@ ResurfacedArea resurfaced_area(const std::vector<double>& radius,
     out.per_particle_m2[id[k]] = a_sph + a_u - c;
   }
   out.total_m2 = out.sphere_m2 + out.uncovered_m2 - out.recovered_m2;
+
+  // Exact footprints: the union of the initial discs minus the union of the final ones, cut
+  // into disjoint pieces, piece k = I_k minus (every F_j and every I_l with l < k).
+  std::vector<double> cx(x1), cy(y1);  // points 0..m-1 final, m..2m-1 initial footprints
+  cx.insert(cx.end(), x0.begin(), x0.end());
+  cy.insert(cy.end(), y0.begin(), y0.end());
+  const CellGrid discs(cx, cy, {}, {}, 2.0 * r_max, box);
+  std::vector<Disc> cover;
+  for (std::size_t k = 0; k < m; ++k) {
+    cover.clear();
+    discs.for_near(x0[k], y0[k], [&](int p) {
+      const std::size_t j = static_cast<std::size_t>(p) % m;
+      if (static_cast<std::size_t>(p) >= m && j >= k) return;  // initial discs: only earlier ones
+      double dx = cx[p] - x0[k], dy = cy[p] - y0[k];
+      if (box.periodic) {
+        dx = min_image(dx, box.lx);
+        dy = min_image(dy, box.ly);
+      }
+      cover.push_back(Disc{x0[k] + dx, y0[k] + dy, r[j]});
+    });
+    out.bare_union_m2 += kPi * r[k] * r[k] - disc_area_covered_by_union(Disc{x0[k], y0[k], r[k]}, cover);
+  }
+  out.total_union_m2 = out.sphere_m2 + out.bare_union_m2;
   out.percent = 100.0 * out.total_m2 / out.patch_area_m2;
   return out;
 }

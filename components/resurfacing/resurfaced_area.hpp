@@ -37,6 +37,16 @@ struct PatchBox {
 /// apart: 0 when disjoint, pi min(r1, r2)^2 when one contains the other.
 double disc_overlap_area(double r1, double r2, double s);
 
+/// A disc in the patch plane (centre x, y and radius r, m).
+struct Disc {
+  double x = 0, y = 0, r = 0;
+};
+
+/// Area (m^2) of disc `a` covered by the union of `others` (exact: the boundary of the
+/// intersection, arcs of circles, integrated by Green's theorem; no periodic images, the
+/// caller places the discs). Identical discs count once.
+double disc_area_covered_by_union(const Disc& a, const std::vector<Disc>& others);
+
 /// A_sph: map-view area of a sphere's newly exposed surface after it moved distance d (m^2).
 double revealed_sphere_area(double radius, double distance);
 /// A_u: uncovered area of the underlying surface after a grain moved distance d (m^2).
@@ -80,6 +90,13 @@ struct ResurfacedArea {
   double total_m2 = 0.0;      ///< sphere + uncovered - recovered
   double patch_area_m2 = 0.0;
   double percent = 0.0;       ///< 100 total / patch area (not capped: may exceed 100)
+  /// Exact map-view geometry of the seed's assumption 3 (docs/resurfacing.md "Exact
+  /// footprints"): the area that the initial footprints of counted grains covered and no
+  /// counted grain's final footprint covers, each point once (the union of the initial discs
+  /// minus the union of the final ones, periodic images in x, y). Not the seed's formula:
+  /// uncovered_m2 - recovered_m2 is the seed's linear approximation of it, summed per grain.
+  double bare_union_m2 = 0.0;
+  double total_union_m2 = 0.0;  ///< sphere_m2 + bare_union_m2
   std::size_t n_top = 0;      ///< particles in the top layer
   std::size_t n_moved = 0;    ///< particles that moved significantly (any depth)
   std::size_t n_counted = 0;  ///< both
