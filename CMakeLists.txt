@@ -26,6 +26,7 @@ find_package(CGAL REQUIRED)
 find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)   # JSON files written and read back
 find_package(MPI COMPONENTS CXX)   # optional: runs across machines
 
 include(CheckCXXCompilerFlag)
@@ -58,7 +59,7 @@ target_include_directories(tidesurf_framework PUBLIC ${CMAKE_SOURCE_DIR})
 # Only the runner (manifest, version string) sees the revision, so a new commit recompiles one file.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/framework/runner.cpp PROPERTIES COMPILE_DEFINITIONS
   "TIDESURF_VERSION=\"${PROJECT_VERSION}\";TIDESURF_GIT_REVISION=\"${TIDESURF_GIT_REVISION}\"")
-target_link_libraries(tidesurf_framework PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX
+target_link_libraries(tidesurf_framework PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
                       PRIVATE tidesurf_warnings)
 
 # ---- components: one OBJECT library per family, so static registration survives linking ----

@@ -72,10 +72,10 @@ void write_manifest(const Scenario& sc, const RunReport& report, const std::stri
       tj["advance"] = t.advance_s;
       tj["finalize"] = t.finalize_s;
     }
-    comps.push(c);
+    comps.push_back(c);
   }
   m["scenario_text"] = sc.text;
-  write_file_atomic(sc.context.out_dir + "/manifest.json", m.dump());
+  write_file_atomic(sc.context.out_dir + "/manifest.json", json_text(m));
 }
 
 }  // namespace

@@ -18,13 +18,6 @@ namespace tidesurf {
 
 namespace {
 
-std::string read_text(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
 std::string safe_name(const std::string& s) {
   std::string out;
   for (char c : s) out += (std::isalnum(static_cast<unsigned char>(c)) || c == '-' || c == '_' || c == '.') ? c : '_';
@@ -99,10 +92,9 @@ std::vector<SweepCase> read_sweep(const std::string& path, const std::vector<std
 }
 
 bool finished_with(const std::string& dir, const std::string& inputs_hash) {
-  std::string m = read_text(dir + "/manifest.json");
-  return m.find("\"status\": \"ok\"") != std::string::npos &&
-         m.find("\"inputs_hash\": \"" + inputs_hash + "\"") != std::string::npos &&
-         std::filesystem::exists(dir + "/values.csv");
+  const Json m = read_json_file_or_null(dir + "/manifest.json");
+  return m.is_object() && m.value("status", std::string()) == "ok" &&
+         m.value("inputs_hash", std::string()) == inputs_hash && std::filesystem::exists(dir + "/values.csv");
 }
 
 int run_sweep(const std::string& path, const LoadOptions& options, const std::vector<SweepCase>& cases,

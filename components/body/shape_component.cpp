@@ -70,20 +70,20 @@ void ShapeComponent::finalize() {
   j["mass_kg"] = b.mass;
   j["density_kgpm3"] = b.density;
   j["equivalent_diameter_m"] = 2 * b.equivalent_radius();
-  j["com_m"] = Json::array_of(std::vector<double>{b.com_input.x(), b.com_input.y(), b.com_input.z()});
+  j["com_m"] = Json(std::vector<double>{b.com_input.x(), b.com_input.y(), b.com_input.z()});
   Json inertia = Json::array();
   Json rot = Json::array();
   for (int r = 0; r < 3; ++r) {
-    inertia.push(Json::array_of(std::vector<double>{b.inertia(r, 0), b.inertia(r, 1), b.inertia(r, 2)}));
-    rot.push(Json::array_of(std::vector<double>{b.rotation_input_to_body(r, 0), b.rotation_input_to_body(r, 1),
+    inertia.push_back(Json(std::vector<double>{b.inertia(r, 0), b.inertia(r, 1), b.inertia(r, 2)}));
+    rot.push_back(Json(std::vector<double>{b.rotation_input_to_body(r, 0), b.rotation_input_to_body(r, 1),
                                                 b.rotation_input_to_body(r, 2)}));
   }
   j["inertia_kgm2"] = inertia;
   j["principal_axes"] = rot;
   j["principal_axes_note"] = "rotation matrix input -> body: r_body = R (r_input - com_m)";
-  j["inertia_ratios"] = Json::array_of(std::vector<double>{1.0, b.inertia(1, 1) / b.inertia(0, 0), b.inertia(2, 2) / b.inertia(0, 0)});
+  j["inertia_ratios"] = Json(std::vector<double>{1.0, b.inertia(1, 1) / b.inertia(0, 0), b.inertia(2, 2) / b.inertia(0, 0)});
   j["mesh_check"] = check_summary_;
-  write_file_atomic(ctx_.out_dir + "/body.json", j.dump());
+  write_file_atomic(ctx_.out_dir + "/body.json", json_text(j));
 }
 
 std::vector<std::string> ShapeComponent::summary() const {

@@ -16,7 +16,8 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
-#include <sstream>
+#include <tuple>
+#include <utility>
 
 #include "components/resurfacing/resurfaced_area.hpp"
 #include "framework/digest.hpp"
@@ -73,17 +74,32 @@ void write_particles_vtp(const std::string& path, const dem::DemSystem& s, const
 }
 
 namespace {
-/// The facet's acceleration from the tape; the last step may pass t1 by less than dt: hold
-/// the tape's end value there.
-std::function<Vec3(double)> drive_of(const Tape& tape, std::size_t facet) {
-  const double t0 = tape.times().front(), t1 = tape.times().back();
-  return [&tape, facet, t0, t1](double t) { return tape.at(facet, std::clamp(t, t0, t1)); };
+/// The facet's acceleration from its history; the last step may pass t1 by less than dt:
+/// hold the history's end value there.
+std::function<Vec3(double)> drive_of(const FacetHistory& h) {
+  const double t0 = h.t.front(), t1 = h.t.back();
+  return [&h, t0, t1](double t) { return h.at(std::clamp(t, t0, t1)); };
+}
+
+/// Time of the first record with a moved grain, and of the record whose moved count rose most
+/// over the one before (the most grains starting to move); NaN when no grain moved.
+std::pair<double, double> motion_times(const std::vector<dem::MovedRow>& rows) {
+  double first = std::nan(""), most = std::nan("");
+  long rise = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    if (rows[k].moved > 0 && std::isnan(first)) first = rows[k].t;
+    const long d = rows[k].moved - (k ? rows[k - 1].moved : 0);
+    if (d > rise) rise = d, most = rows[k].t;
+  }
+  return {first, most};
 }
 }  // namespace
 
-std::string unit_key(const PatchUnitSpec& spec, const Tape& tape) {
+std::string unit_key(const PatchUnitSpec& spec, const Tape& tape) { return unit_key(spec, tape.facet_history(spec.facet)); }
+
+std::string unit_key(const PatchUnitSpec& spec, const FacetHistory& history) {
   Digest d;
-  d.add(dem::encounter_key(spec.protocol, drive_of(tape, spec.facet), tape.times().front(), tape.times().back()));
+  d.add(dem::encounter_key(spec.protocol, drive_of(history), history.t.front(), history.t.back()));
   d.add_value(static_cast<std::uint64_t>(spec.facet));
   d.add_value(spec.top_layer_factor);
   return d.hex();
@@ -91,35 +107,33 @@ std::string unit_key(const PatchUnitSpec& spec, const Tape& tape) {
 
 bool read_patch_result(const std::string& out_dir, std::size_t facet, const std::string& inputs_key,
                        PatchUnitResult* r) {
-  std::ifstream f(patch_dir(out_dir, facet) + "/result.json");
-  if (!f) return false;
-  std::stringstream ss;
-  ss << f.rdbuf();
-  std::string text = ss.str();
-  if (text.find("\"inputs_key\": \"" + inputs_key + "\"") == std::string::npos)
-    return false;  // computed for other inputs (or before results carried their key)
-  auto number = [&](const std::string& key, double* out) {
-    size_t p = text.find("\"" + key + "\": ");
-    if (p == std::string::npos) return false;
-    *out = std::strtod(text.c_str() + p + key.size() + 4, nullptr);
-    return true;
+  const Json j = read_json_file_or_null(patch_dir(out_dir, facet) + "/result.json");
+  if (!j.is_object() || j.value("inputs_key", std::string()) != inputs_key)
+    return false;  // absent, damaged, or computed for other inputs (or before results carried their key)
+  auto number = [&](const char* key, double fallback) {
+    auto it = j.find(key);
+    return it != j.end() && it->is_number() ? it->get<double>() : fallback;
   };
-  double pct = 0, moved = 0, counted = 0, wall = 0;
-  if (!number("resurfaced_pct", &pct) || !number("moved_count", &moved)) return false;
-  number("counted_count", &counted);
-  number("wall_time_s", &wall);
+  const double pct = number("resurfaced_pct", std::nan("")), moved = number("moved_count", std::nan(""));
+  if (!std::isfinite(pct) || !std::isfinite(moved)) return false;
   r->facet = facet;
   r->resurfaced_pct = pct;
   r->moved = static_cast<long>(moved);
-  r->counted = static_cast<long>(counted);
-  r->wall_s = wall;
+  r->counted = static_cast<long>(number("counted_count", 0));
+  r->wall_s = number("wall_time_s", 0);
+  r->first_motion_s = number("first_motion_s", std::nan(""));
+  r->most_moving_s = number("most_moving_s", std::nan(""));
   r->skipped = true;
   return true;
 }
 
 PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, const dem::PatchCallbacks& cb_in) {
+  return run_patch_unit(spec, tape.facet_history(spec.facet), cb_in);
+}
+
+PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const FacetHistory& history, const dem::PatchCallbacks& cb_in) {
   PatchUnitResult result;
-  const std::string key = unit_key(spec, tape);
+  const std::string key = unit_key(spec, history);
   if (read_patch_result(spec.out_dir, spec.facet, key, &result)) return result;
   auto wall0 = std::chrono::steady_clock::now();
   const std::string dir = patch_dir(spec.out_dir, spec.facet);
@@ -127,9 +141,9 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
     cb_in.log("facet " + std::to_string(spec.facet) + ": the result in " + dir +
               " was computed for other inputs (parameters, tape or bed-builder revision): computing it again");
   fs::create_directories(dir);
-  const double t0 = tape.times().front(), t1 = tape.times().back();
+  const double t0 = history.t.front(), t1 = history.t.back();
   const std::size_t facet = spec.facet;
-  const std::function<Vec3(double)> drive = drive_of(tape, facet);
+  const std::function<Vec3(double)> drive = drive_of(history);
 
   dem::PatchCallbacks cb = cb_in;
   std::vector<std::pair<double, std::string>> steps;
@@ -166,6 +180,7 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
   result.moved = static_cast<long>(area.n_moved);
   result.counted = static_cast<long>(area.n_counted);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  std::tie(result.first_motion_s, result.most_moving_s) = motion_times(run.rows);
   Json j = Json::object();
   j["facet"] = facet;
   j["initial_slope_deg"] = spec.initial_slope_deg;
@@ -176,6 +191,8 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
   j["uncovered_m2"] = area.uncovered_m2;
   j["recovered_m2"] = area.recovered_m2;
   j["moved_count"] = static_cast<long>(area.n_moved);
+  j["first_motion_s"] = result.first_motion_s;  // NaN (written null): no grain moved
+  j["most_moving_s"] = result.most_moving_s;
   j["top_layer_count"] = static_cast<long>(area.n_top);
   j["counted_count"] = static_cast<long>(area.n_counted);
   j["particles"] = run.radius.size();
@@ -202,7 +219,7 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
   j["notes"] = run.notes;
   j["wall_time_s"] = result.wall_s;
   j["inputs_key"] = key;  // a rerun reuses this result only for the same inputs
-  write_file_atomic(dir + "/result.json", j.dump());
+  write_file_atomic(dir + "/result.json", json_text(j));
   return result;
 }
 

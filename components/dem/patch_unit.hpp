@@ -26,6 +26,8 @@ struct PatchUnitResult {
   long moved = 0;
   long counted = 0;
   double wall_s = 0;
+  double first_motion_s = 0;  ///< first record with a moved grain (NaN: none moved)
+  double most_moving_s = 0;   ///< record of the largest rise of the moved count (NaN: none moved)
   bool skipped = false;  ///< finished earlier: read back, not recomputed
 };
 
@@ -34,6 +36,7 @@ std::string patch_dir(const std::string& out_dir, std::size_t facet);
 /// Digest of everything that determines a unit's result (dem::encounter_key of its drive, the
 /// facet, the observer's top layer); result.json carries it.
 std::string unit_key(const PatchUnitSpec& spec, const Tape& tape);
+std::string unit_key(const PatchUnitSpec& spec, const FacetHistory& history);
 /// Read a finished unit's result.json: false if absent, unreadable, or computed for other
 /// inputs (its key is not `inputs_key`, unit_key()), so a changed parameter never returns a
 /// stale result.
@@ -41,6 +44,9 @@ bool read_patch_result(const std::string& out_dir, std::size_t facet, const std:
                        PatchUnitResult* result);
 /// Run (or skip, when finished) one unit. Throws dem::DemStabilityError, TapeError, ...
 PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, const dem::PatchCallbacks& callbacks = {});
+/// The same with the facet's history alone (a study keeps only its units' histories in memory).
+PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const FacetHistory& history,
+                               const dem::PatchCallbacks& callbacks = {});
 
 /// Write particles as VTK PolyData points (position, radius, velocity, displacement, moved).
 void write_particles_vtp(const std::string& path, const dem::DemSystem& system, const std::vector<Vec3>& start,

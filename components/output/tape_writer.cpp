@@ -14,8 +14,8 @@ const char* kFrameText =
     "per facet, fixed over the window, body-frame unit vectors: z = outward unit normal; x = initial downslope "
     "direction = tangential part of a_net at the window start (a_net - (a_net.n) n, normalised; on a flat facet, "
     "where it is below 1e-12 |a_net|, the body axis least aligned with n projected on the facet plane); y = z x x";
-Json vec_json(const Vec3& v) { return Json::array_of(std::vector<double>{v.x(), v.y(), v.z()}); }
-Json quat_json(const Quat& q) { return Json::array_of(std::vector<double>{q.w(), q.x(), q.y(), q.z()}); }
+Json vec_json(const Vec3& v) { return Json(std::vector<double>{v.x(), v.y(), v.z()}); }
+Json quat_json(const Quat& q) { return Json(std::vector<double>{q.w(), q.x(), q.y(), q.z()}); }
 }  // namespace
 
 ComponentInfo TapeOutput::info() {
@@ -131,7 +131,7 @@ void TapeOutput::finalize() {
     if (earth_.linked() && t0_ <= 0.0 && t_last_ >= 0.0)
       o["earth_direction_body_t0"] = vec_json((attitude_.at(0.0) * earth_.at(0.0)).normalized());
   }
-  write_file_atomic(json_path_, j.dump());
+  write_file_atomic(json_path_, json_text(j));
 }
 
 std::vector<std::string> TapeOutput::summary() const {

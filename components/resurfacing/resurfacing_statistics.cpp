@@ -51,6 +51,7 @@ Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr
 }  // namespace
 
 BinEdges BinEdges::seed() { return {range_edges(0.0, 5.0, 7), range_edges(-2.0, 0.5, 7)}; }
+BinEdges BinEdges::study() { return {range_edges(0.0, 5.0, 7), range_edges(-2.0, 0.5, 8)}; }
 
 int bin_index(const std::vector<double>& e, double v) {
   if (e.size() < 2 || !(v >= e.front()) || !(v <= e.back())) return -1;  // NaN fails both
@@ -94,7 +95,7 @@ BinTable bin_patch_results(const std::vector<PatchResult>& results, const BinEdg
       const auto& v = values[i * nd + j];
       b.count = v.size();
       if (v.empty()) {
-        b.mean_pct = b.std_pct = std::nan("");
+        b.mean_pct = b.std_pct = b.se_pct = std::nan("");
         continue;
       }
       double m = 0.0;
@@ -104,16 +105,18 @@ BinTable bin_patch_results(const std::vector<PatchResult>& results, const BinEdg
       for (double x : v) ss += (x - m) * (x - m);
       b.mean_pct = m;
       b.std_pct = std::sqrt(ss / static_cast<double>(v.size()));
+      b.se_pct = v.size() > 1 ? std::sqrt(ss / static_cast<double>(v.size() - 1) / static_cast<double>(v.size()))
+                              : std::nan("");
     }
   return t;
 }
 
 std::string bins_csv(const BinTable& t) {
-  std::string s = "slope_lo_deg,slope_hi_deg,dslope_lo_deg,dslope_hi_deg,count,mean_pct,std_pct\n";
+  std::string s = "slope_lo_deg,slope_hi_deg,dslope_lo_deg,dslope_hi_deg,count,mean_pct,std_pct,se_pct\n";
   for (const BinStats& b : t.bins)
     s += fmt(b.slope_lo_deg) + "," + fmt(b.slope_hi_deg) + "," + fmt(b.dslope_lo_deg) + "," +
          fmt(b.dslope_hi_deg) + "," + std::to_string(b.count) + "," + fmt(b.mean_pct) + "," +
-         fmt(b.std_pct) + "\n";
+         fmt(b.std_pct) + "," + fmt(b.se_pct) + "\n";
   return s;
 }
 
@@ -137,6 +140,45 @@ int slope_class(double s, const ExtrapolationOptions& opt) {
   return kSlopeMid;
 }
 
+std::vector<double> filled_bin_values(const BinTable& t, std::vector<double>* se, std::vector<int>* source_out) {
+  // The value each bin hands to its facets: its own mean, else the nearest non-empty bin of
+  // the same slope row (the average of both when two are equally near), else 0.
+  const std::size_t ns = t.n_slope(), nd = t.n_dslope();
+  std::vector<double> value(ns * nd, 0.0), value_se(ns * nd, std::nan(""));
+  std::vector<int> source(ns * nd, 0);  // 0 own, 1 neighbour, 2 zero
+  for (std::size_t i = 0; i < ns; ++i)
+    for (std::size_t j = 0; j < nd; ++j) {
+      const std::size_t k = i * nd + j;
+      if (t.bins[k].count > 0) {
+        value[k] = t.bins[k].mean_pct;
+        value_se[k] = t.bins[k].se_pct;
+        continue;
+      }
+      source[k] = 2;
+      for (std::size_t dist = 1; dist < nd; ++dist) {
+        double sum = 0.0, var = 0.0;
+        int found = 0;
+        for (const std::size_t jj : {j - dist, j + dist}) {  // j - dist wraps above nd if j < dist
+          if (jj < nd && t.at(i, jj).count > 0) {
+            sum += t.at(i, jj).mean_pct;
+            var += t.at(i, jj).se_pct * t.at(i, jj).se_pct;
+            ++found;
+          }
+        }
+        if (found) {
+          value[k] = sum / found;
+          value_se[k] = std::sqrt(var) / found;  // se of the mean of independent bins
+          source[k] = 1;
+          break;
+        }
+      }
+    }
+
+  if (se) *se = value_se;
+  if (source_out) *source_out = source;
+  return value;
+}
+
 ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slope,
                                const std::vector<double>& change, const std::vector<double>& area,
                                const std::vector<std::uint8_t>& lofting,
@@ -156,40 +198,17 @@ ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slo
       throw RunError("extrapolate: facet " + std::to_string(f) + " has area " + fmt(area[f]) +
                      " m^2 (must be finite and >= 0)");
 
-  // The value each bin hands to its facets: its own mean, else the nearest non-empty bin of
-  // the same slope row (the average of both when two are equally near), else 0.
-  const std::size_t ns = t.n_slope(), nd = t.n_dslope();
-  std::vector<double> value(ns * nd, 0.0);
-  std::vector<int> source(ns * nd, 0);  // 0 own, 1 neighbour, 2 zero
-  for (std::size_t i = 0; i < ns; ++i)
-    for (std::size_t j = 0; j < nd; ++j) {
-      const std::size_t k = i * nd + j;
-      if (t.bins[k].count > 0) {
-        value[k] = t.bins[k].mean_pct;
-        continue;
-      }
-      source[k] = 2;
-      for (std::size_t dist = 1; dist < nd; ++dist) {
-        double sum = 0.0;
-        int found = 0;
-        for (const std::size_t jj : {j - dist, j + dist}) {  // j - dist wraps above nd if j < dist
-          if (jj < nd && t.at(i, jj).count > 0) {
-            sum += t.at(i, jj).mean_pct;
-            ++found;
-          }
-        }
-        if (found) {
-          value[k] = sum / found;
-          source[k] = 1;
-          break;
-        }
-      }
-    }
+  const std::size_t nd = t.n_dslope();
+  std::vector<double> value_se;
+  std::vector<int> source;
+  const std::vector<double> value = filled_bin_values(t, &value_se, &source);
 
   ResurfacingSummary s;
   s.threshold_pct = opt.threshold_pct;
   s.facet_pct.assign(n, std::nan(""));
+  s.facet_se_pct.assign(n, std::nan(""));
   s.facet_class.assign(n, -1);
+  s.facet_bin.assign(n, -1);
   double weighted = 0.0;
   for (std::size_t f = 0; f < n; ++f) {
     s.facet_class[f] = slope_class(slope[f], opt);
@@ -206,6 +225,8 @@ ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slo
     s.from_neighbour += source[k] == 1;
     s.zero_filled += source[k] == 2;
     s.facet_pct[f] = value[k];
+    s.facet_se_pct[f] = value_se[k];
+    s.facet_bin[f] = static_cast<int>(k);
     s.area_m2 += area[f];
     weighted += area[f] * value[k];
   }

@@ -29,6 +29,9 @@ struct BinEdges {
   std::vector<double> dslope_deg;  ///< ascending, >= 2 edges
   /// The seed's bins: slope 0, 5, ..., 35 deg; slope change -2, -1.5, ..., 1.5 deg.
   static BinEdges seed();
+  /// The study's bins: the seed's slopes, slope variation -2 to +2 deg by 0.5 (the seed's grid
+  /// ends at +1.5 deg; the random orientations reach +1.87 deg).
+  static BinEdges study();
 };
 
 /// Bin of v on ascending edges: k with e[k] <= v < e[k+1]; v == e.back() gives the last bin;
@@ -46,12 +49,14 @@ struct BinStats {
   std::size_t count = 0;
   double mean_pct = 0.0;  ///< NaN when empty
   double std_pct = 0.0;   ///< population std (ddof 0); NaN when empty
+  double se_pct = 0.0;    ///< standard error of the mean, sample std (ddof 1) / sqrt(count); NaN below 2
 };
 
 struct BinTable {
   BinEdges edges;
   std::vector<BinStats> bins;  ///< row-major: bins[i * n_dslope() + j], i slope, j change
   std::size_t outside = 0;     ///< results outside the grid (not binned)
+  std::size_t clamped = 0;     ///< results beyond the grid clamped into its edge bins (bin_response)
   std::size_t n_slope() const { return edges.slope_deg.size() - 1; }
   std::size_t n_dslope() const { return edges.dslope_deg.size() - 1; }
   const BinStats& at(std::size_t i, std::size_t j) const { return bins[i * n_dslope() + j]; }
@@ -61,8 +66,8 @@ struct BinTable {
 BinTable bin_patch_results(const std::vector<PatchResult>& results,
                            const BinEdges& edges = BinEdges::seed());
 
-/// The CSV text: header `slope_lo_deg,slope_hi_deg,dslope_lo_deg,dslope_hi_deg,count,mean_pct,std_pct`,
-/// one row per bin in row-major order; empty bins write `nan` for mean and std.
+/// The CSV text: header `slope_lo_deg,slope_hi_deg,dslope_lo_deg,dslope_hi_deg,count,mean_pct,std_pct,se_pct`,
+/// one row per bin in row-major order; empty bins write `nan` for mean, std and standard error.
 std::string bins_csv(const BinTable& table);
 /// Writes bins_csv atomically (temporary file, then rename).
 void write_bins_csv(const std::string& path, const BinTable& table);
@@ -91,7 +96,11 @@ struct ClassSummary {
 
 struct ResurfacingSummary {
   std::vector<double> facet_pct;  ///< expected resurfacing per facet, %; NaN for lofting
+  /// Standard error of facet_pct: its bin's (a neighbour-filled bin: that of the mean of its
+  /// sources); NaN for lofting facets, zero-filled bins and bins of a single patch.
+  std::vector<double> facet_se_pct;
   std::vector<int> facet_class;   ///< slope class per facet, -1 without a slope
+  std::vector<int> facet_bin;     ///< bin (row-major index) each facet took its value from, -1 lofting
   double global_pct = 0.0;        ///< area-weighted mean over non-lofting facets, %
   double area_m2 = 0.0;           ///< area of the non-lofting facets
   std::array<ClassSummary, 3> classes;
@@ -105,6 +114,12 @@ struct ResurfacingSummary {
   ///  {"low": {...}, ...}, "facets", "lofting_facets", ...}; NaN becomes null.
   Json to_json() const;
 };
+
+/// The value each bin hands to its facets (row-major like BinTable::bins): its own mean, else
+/// the nearest non-empty bin of the same slope row (the average of both when two are equally
+/// near), else 0. `se` gets each value's standard error, `source` 0 (own), 1 (neighbour), 2 (zero).
+std::vector<double> filled_bin_values(const BinTable& table, std::vector<double>* se = nullptr,
+                                      std::vector<int>* source = nullptr);
 
 /// Every facet takes its bin's mean. Arrays have one entry per facet; `lofting` may be empty.
 /// Throws RunError on inconsistent sizes or negative/non-finite areas.

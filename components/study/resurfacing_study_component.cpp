@@ -228,7 +228,7 @@ void ResurfacingStudy::finalize() {
   summary["patches"] = units_;
   summary["patches_computed_in_this_run"] = computed_;
   summary["orientation"] = fs::path(ctx_.out_dir).filename().string();
-  write_file_atomic(ctx_.out_dir + "/summary.json", summary.dump());
+  write_file_atomic(ctx_.out_dir + "/summary.json", json_text(summary));
   write_file_atomic(ctx_.out_dir + "/orientation.rows.csv",
                     orientations_csv_header() + orientations_csv_rows(fs::path(ctx_.out_dir).filename().string(), result_));
   // The map of expected resurfacing (both hemispheres) is drawn from this small table.

@@ -101,6 +101,25 @@ FacetHistory Tape::facet_history(std::size_t facet) const {
   return h;
 }
 
+namespace {
+// Linear interpolation of samples(k) at t inside [times.front(), times.back()]: one formula
+// for Tape::at and FacetHistory::at, so a drive gives the same numbers from either.
+template <class Sample>
+Vec3 interpolate(const std::vector<double>& times, double t, const Sample& sample) {
+  if (times.size() == 1 || t <= times.front()) return sample(0);
+  if (t >= times.back()) return sample(times.size() - 1);
+  const std::size_t k = std::size_t(std::upper_bound(times.begin(), times.end(), t) - times.begin());
+  const double w = (t - times[k - 1]) / (times[k] - times[k - 1]);
+  const Vec3 a = sample(k - 1), b = sample(k);
+  return a + w * (b - a);
+}
+}  // namespace
+
+Vec3 FacetHistory::at(double time) const {
+  if (this->t.empty()) throw TapeError("facet history: no samples");
+  return interpolate(this->t, time, [this](std::size_t k) { return a[k]; });
+}
+
 Vec3 Tape::at(std::size_t facet, double t) const {
   check_facet(facet);
   if (times_.empty()) throw TapeError("tape: no samples");
@@ -112,12 +131,7 @@ Vec3 Tape::at(std::size_t facet, double t) const {
       << "] s";
     throw TapeError(m.str());
   }
-  if (times_.size() == 1 || t <= times_.front()) return sample(facet, 0);
-  if (t >= times_.back()) return sample(facet, times_.size() - 1);
-  const std::size_t k = std::size_t(std::upper_bound(times_.begin(), times_.end(), t) - times_.begin());
-  const double w = (t - times_[k - 1]) / (times_[k] - times_[k - 1]);
-  const Vec3 a = sample(facet, k - 1), b = sample(facet, k);
-  return a + w * (b - a);
+  return interpolate(times_, t, [&](std::size_t k) { return sample(facet, k); });
 }
 
 Tape Tape::read(const std::string& path) {

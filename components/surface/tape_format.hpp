@@ -70,6 +70,8 @@ PatchFrame patch_frame(const Vec3& n, const Vec3& a_net0);
 struct FacetHistory {
   std::vector<double> t;  ///< s from the epoch
   std::vector<Vec3> a;    ///< patch-frame net acceleration, m/s^2
+  /// Linear interpolation between samples as Tape::at (the same numbers), t clamped to the span.
+  Vec3 at(double t) const;
 };
 
 class Tape {

@@ -4,7 +4,7 @@
     python3 scripts/plots/plot_bins.py BINS_CSV OUT_PNG [--title TEXT]
 
 BINS_CSV is a tidesurf bins.csv with the header
-    slope_lo_deg,slope_hi_deg,dslope_lo_deg,dslope_hi_deg,count,mean_pct,std_pct
+    slope_lo_deg,slope_hi_deg,dslope_lo_deg,dslope_hi_deg,count,mean_pct,std_pct,se_pct
 (one row per bin; empty bins have count 0 and mean/std "nan"). The figure follows the seed
 paper's statistical figure (Kim et al. 2023): x = initial slope (deg), y = slope variation
 (deg), colour = mean resurfaced area of the patches in the bin (%), each bin annotated with
@@ -22,7 +22,7 @@ matplotlib.use("Agg")  # files only, no display
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-HEADER = ["slope_lo_deg", "slope_hi_deg", "dslope_lo_deg", "dslope_hi_deg", "count", "mean_pct", "std_pct"]
+HEADER = ["slope_lo_deg", "slope_hi_deg", "dslope_lo_deg", "dslope_hi_deg", "count", "mean_pct", "std_pct", "se_pct"]
 
 
 def read_bins(path):
@@ -55,7 +55,7 @@ def main():
     ye = np.unique(np.concatenate([d[:, 2], d[:, 3]]))
     mean = np.full((len(ye) - 1, len(xe) - 1), np.nan)
     count = np.zeros_like(mean)
-    for lo, hi, dlo, dhi, n, m, _ in d:
+    for lo, hi, dlo, dhi, n, m, *_ in d:
         i = int(np.searchsorted(xe, lo))
         j = int(np.searchsorted(ye, dlo))
         count[j, i] = n

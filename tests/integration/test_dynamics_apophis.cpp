@@ -5,9 +5,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <regex>
 
 #include "components/surface/tape_format.hpp"
+#include "framework/json.hpp"
 #include "tests/integration/test_dynamics_helpers.hpp"
 
 using namespace tidesurf;
@@ -33,10 +33,10 @@ TEST(DynamicsApophis, XScenarioWritesTapeSpinAndFacetsConsistently) {
   EXPECT_THAT(meta, HasSubstr("\"format_version\": 1"));
   EXPECT_THAT(meta, HasSubstr("\"facet_count\": 3996"));
   EXPECT_THAT(meta, HasSubstr("apophis_brozovic2018.obj"));
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(meta, m, std::regex("\"earth_direction_body_t0\": \\[([^,]+), ([^,]+), ([^\\]]+)\\]")));
-  EXPECT_NEAR(std::stod(m[1]), 1.0, 1e-12);
-  EXPECT_NEAR(std::hypot(std::stod(m[2]), std::stod(m[3])), 0.0, 1e-9);
+  const auto earth = tidesurf::read_json_file(dir + "/tape.json").at("orientation").at("earth_direction_body_t0").get<std::vector<double>>();
+  ASSERT_EQ(earth.size(), 3u);
+  EXPECT_NEAR(earth[0], 1.0, 1e-12);
+  EXPECT_NEAR(std::hypot(earth[1], earth[2]), 0.0, 1e-9);
 
   const Tape tape = Tape::read(dir + "/tape.bin");
   ASSERT_EQ(tape.facet_count(), 3996u);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <filesystem>
 
+#include "framework/json.hpp"
 #include "tests/integration/cli_helpers.hpp"
 
 using namespace tidesurf::testing_cli;
@@ -75,20 +76,14 @@ TEST(Study, ThreadedAndMpiRunsAgreeAndAKilledStudyResumes) {
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_EQ(read(dir + "/mpi/bins.csv"), bins);
   EXPECT_EQ(read(dir + "/mpi/patches.csv"), patches);
-  // The summaries agree but for the bookkeeping of who computed what.
-  auto strip = [](std::string s) {
-    size_t p = s.find("\"patches_computed_in_this_run\"");
-    if (p != std::string::npos) s.erase(p, s.find('\n', p) - p);
-    return s;
+  // The summaries agree but for the bookkeeping of who computed what and the folder name.
+  auto figures = [](const std::string& path) {
+    tidesurf::Json j = tidesurf::read_json_file(path);
+    j.erase("patches_computed_in_this_run");
+    j.erase("orientation");
+    return j;
   };
-  std::string a = strip(read(dir + "/threads/summary.json"));
-  std::string b = strip(read(dir + "/mpi/summary.json"));
-  // Everything from the global figure to the patch count (the folder name differs).
-  auto figures = [](const std::string& s) {
-    size_t from = s.find("\"global");
-    return s.substr(from, s.find("\"patches\"") - from);
-  };
-  EXPECT_EQ(figures(a), figures(b));
+  EXPECT_EQ(figures(dir + "/threads/summary.json"), figures(dir + "/mpi/summary.json"));
 }
 
 TEST(Study, KilledMidwayResumesRecomputingOnlyUnfinishedUnits) {

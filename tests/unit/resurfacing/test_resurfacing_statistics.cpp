@@ -77,15 +77,15 @@ TEST(ResurfacingStatistics, BinsCsvHasTheExactHeaderAndRows) {
   std::istringstream in(csv);
   std::string line;
   std::getline(in, line);
-  EXPECT_EQ(line, "slope_lo_deg,slope_hi_deg,dslope_lo_deg,dslope_hi_deg,count,mean_pct,std_pct");
+  EXPECT_EQ(line, "slope_lo_deg,slope_hi_deg,dslope_lo_deg,dslope_hi_deg,count,mean_pct,std_pct,se_pct");
   std::getline(in, line);
-  EXPECT_EQ(line, "0,5,-2,-1.5,3,2,0.816496580928");
+  EXPECT_EQ(line, "0,5,-2,-1.5,3,2,0.816496580928,0.57735026919");  // se: sqrt(2 / 2 / 3)
   std::getline(in, line);
-  EXPECT_EQ(line, "0,5,-1.5,-1,0,nan,nan");
+  EXPECT_EQ(line, "0,5,-1.5,-1,0,nan,nan,nan");
   std::size_t rows = 2;
   while (std::getline(in, line)) ++rows;
   EXPECT_EQ(rows, 49u);
-  EXPECT_NE(csv.find("30,35,1,1.5,2,8,2\n"), std::string::npos);
+  EXPECT_NE(csv.find("30,35,1,1.5,2,8,2,2\n"), std::string::npos);  // se: sqrt(8 / 1 / 2)
 
   const std::string path = ::testing::TempDir() + "resurf_bins_test.csv";
   write_bins_csv(path, t);
@@ -155,11 +155,10 @@ TEST(ResurfacingStatistics, ExtrapolationAndClassFigures) {
   EXPECT_NEAR(high.frac_ge_threshold, 2.0 / 3.0, kTol);
   EXPECT_NEAR(high.area_frac_ge_threshold, 0.75, kTol);
 
-  const std::string json = s.to_json().dump();
-  EXPECT_NE(json.find("\"global_expected_resurfacing_pct\": 3.7272727272727"), std::string::npos) << json;
-  EXPECT_NE(json.find("\"high\""), std::string::npos);
-  EXPECT_NE(json.find("\"frac_facets_ge_threshold\""), std::string::npos);
-  EXPECT_NE(json.find("\"lofting_facets\": 1"), std::string::npos);
+  const Json json = s.to_json();
+  EXPECT_NEAR(json.at("global_expected_resurfacing_pct").get<double>(), 41.0 / 11.0, kTol) << json_text(json);
+  EXPECT_NEAR(json.at("classes").at("high").at("frac_facets_ge_threshold").get<double>(), 2.0 / 3.0, kTol);
+  EXPECT_EQ(json.at("lofting_facets").get<int>(), 1);
 
   const std::string rows = orientations_csv_rows("r07", s);
   EXPECT_EQ(orientations_csv_header(), "orientation,class,mean_pct,std_pct,frac_ge3\n");
@@ -172,7 +171,7 @@ TEST(ResurfacingStatistics, EmptyClassesAndBadInput) {
   const auto s = extrapolate(t, {3.0}, {0.0}, {1.0}, {});
   EXPECT_NEAR(s.global_pct, 2.0, kTol);
   EXPECT_TRUE(std::isnan(s.classes[kSlopeHigh].mean_pct));
-  EXPECT_NE(s.to_json().dump().find("\"mean_pct\": null"), std::string::npos);
+  EXPECT_TRUE(s.to_json().at("classes").at("high").at("mean_pct").is_null());
   try {
     extrapolate(t, {3.0, 4.0}, {0.0}, {1.0, 1.0}, {});
     FAIL() << "no throw";
