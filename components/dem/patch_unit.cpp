@@ -81,13 +81,20 @@ std::function<Vec3(double)> drive_of(const FacetHistory& h) {
   return [&h, t0, t1](double t) { return h.at(std::clamp(t, t0, t1)); };
 }
 
-/// Time of the first record with a moved grain, and of the record whose moved count rose most
-/// over the one before (the most grains starting to move); NaN when no grain moved.
+/// Time of the first record with a moved grain, and of the record with the most grains moving
+/// (moving_summary's peak; where the moving counts are unknown, the record whose moved count
+/// rose most over the one before); NaN when no grain moved.
 std::pair<double, double> motion_times(const std::vector<dem::MovedRow>& rows) {
   double first = std::nan(""), most = std::nan("");
+  for (const auto& row : rows)
+    if (row.moved > 0) {
+      first = row.t;
+      break;
+    }
+  for (const auto& [key, value] : dem::moving_summary(rows))
+    if (key == "peak_moving_t_s") return {first, value};
   long rise = 0;
   for (std::size_t k = 0; k < rows.size(); ++k) {
-    if (rows[k].moved > 0 && std::isnan(first)) first = rows[k].t;
     const long d = rows[k].moved - (k ? rows[k - 1].moved : 0);
     if (d > rise) rise = d, most = rows[k].t;
   }

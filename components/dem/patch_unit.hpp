@@ -27,7 +27,7 @@ struct PatchUnitResult {
   long counted = 0;
   double wall_s = 0;
   double first_motion_s = 0;  ///< first record with a moved grain (NaN: none moved)
-  double most_moving_s = 0;   ///< record of the largest rise of the moved count (NaN: none moved)
+  double most_moving_s = 0;   ///< record with the most grains moving (see motion_times; NaN: none moved)
   bool skipped = false;  ///< finished earlier: read back, not recomputed
 };
 
