@@ -7,6 +7,7 @@
 //     contact=seed_table|<expected speed in m/s>  [seed_table]
 //     box=<m> [4]  count=<grains> [1785]  seed=<n> [1]  g=<m/s^2> [1e-4]
 //     floor=flat|rough [flat]   rough: the grains whose centre is below R_max are frozen
+//     prep=poured|carved [poured]   pile=<grains of the rubble pile, carved only> [11000]
 //     rate=<deg/h> [10] (the seed's 4 h to a 40 deg slope)   max=<deg> [50]
 //     threshold=<R> [0.5]   out=<csv to append the result row to> []
 //     cache=<folder for built beds> [out/failure_angle_beds]
@@ -37,7 +38,8 @@ std::map<std::string, std::string> parse_args(int argc, char** argv) {
   std::map<std::string, std::string> a = {
       {"contact", "seed_table"}, {"box", "4"},   {"count", "1785"}, {"seed", "1"},
       {"g", "1e-4"},             {"floor", "flat"}, {"rate", "10"},  {"max", "50"},
-      {"threshold", "0.5"},      {"out", ""},    {"cache", "out/failure_angle_beds"}};
+      {"threshold", "0.5"},      {"out", ""},    {"cache", "out/failure_angle_beds"},
+      {"prep", "poured"},        {"pile", "11000"}};
   for (int i = 1; i < argc; ++i) {
     const std::string s = argv[i];
     const auto eq = s.find('=');
@@ -85,6 +87,13 @@ int main(int argc, char** argv) {
     return 2;
   }
   spec.stage_gravity.back() = g;
+  try {
+    spec.preparation = parse_bed_preparation(a.at("prep"));
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "failure_angle: prep: %s\n", e.what());
+    return 2;
+  }
+  spec.pile.count = static_cast<std::size_t>(number(a, "pile"));
 
   // Beds are cached by what shapes them (build_bed is deterministic from these).
   Digest d;
@@ -92,6 +101,10 @@ int main(int argc, char** argv) {
   d.add(a.at("contact"));
   d.add_value(static_cast<std::uint64_t>(spec.count));
   d.add_value(seed);
+  if (spec.preparation == BedPreparation::carved) {  // poured beds keep their cache names
+    d.add(a.at("prep"));
+    d.add_value(static_cast<std::uint64_t>(spec.pile.count));
+  }
   const std::string cache = a.at("cache");
   std::filesystem::create_directories(cache);
   const std::string bed_path = cache + "/bed_" + d.hex() + ".bin";
@@ -99,7 +112,10 @@ int main(int argc, char** argv) {
   DemSystem s = [&]() {
     if (std::filesystem::exists(bed_path)) return DemSystem::load(bed_path);
     BedReport rep;
-    DemSystem b = build_bed(p, spec, seed, &rep);
+    BedCheckpoint cp;  // a killed build resumes; a carved bed keeps its rubble pile (.build.pile)
+    cp.path = bed_path + ".build";
+    DemSystem b = build_bed(p, spec, seed, &rep, {}, cp);
+    std::printf("%s", rep.stages.c_str());
     std::printf("# bed built: %zu grains, porosity %.3f, bulk %.0f kg/m^3, depth %.3f m, "
                 "coordination %.2f, %s\n",
                 b.size(), rep.porosity, rep.bulk_density, rep.depth, rep.coordination,
@@ -161,13 +177,13 @@ int main(int argc, char** argv) {
     std::ofstream o(a.at("out"), std::ios::app);
     if (fresh)
       o << "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,"
-           "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped\n";
+           "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep\n";
     char row[512];
-    std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d\n",
+    std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d,%s\n",
                   a.at("contact").c_str(), p.Lx, s.size(), a.at("floor").c_str(),
                   static_cast<unsigned long long>(seed), g, number(a, "rate"), bed.depth,
                   bed.porosity, bed.coordination, s.k_n(), s.dt(), crossed[0], crossed[1],
-                  crossed[2], wall, stopped.empty() ? 0 : 1);
+                  crossed[2], wall, stopped.empty() ? 0 : 1, a.at("prep").c_str());
     o << row;
   }
   return 0;

@@ -221,9 +221,105 @@ bool load_build_state(const std::string& path, BuildState* b) {
 }
 }  // namespace
 
+const char* to_string(BedPreparation p) { return p == BedPreparation::carved ? "carved" : "poured"; }
+
+BedPreparation parse_bed_preparation(const std::string& name) {
+  if (name == "poured") return BedPreparation::poured;
+  if (name == "carved") return BedPreparation::carved;
+  throw std::invalid_argument("bed preparation '" + name + "' is unknown: use poured or carved");
+}
+
+namespace {
+/// The seed's preparation: a rubble pile (cached beside the checkpoint), a column carved from
+/// its centre (k x k copies of a column of side L/k when one of side L does not fit inside
+/// the pile), laid on the plane and settled at the last stage's gravity.
+DemSystem build_carved_bed(const DemParams& params, const BedSpec& spec, std::uint64_t seed, BedReport* report,
+                           const BedProgressFn& progress, const BedCheckpoint& checkpoint) {
+  if (params.Lx != params.Ly) throw std::invalid_argument("carved beds need a square box (Lx = Ly)");
+  const double rho = spec.grain_density > 0 ? spec.grain_density : spec.bulk_density / spec.packing_fraction;
+  const std::string pile_path = checkpoint.path.empty() ? "" : checkpoint.path + ".pile";
+  PileReport pile_report;
+  DemSystem pile = [&]() {
+    if (!pile_path.empty() && std::filesystem::exists(pile_path)) return DemSystem::load(pile_path);
+    const RadiusSampler sample = [&](std::size_t n) {
+      BedSpec s = spec;
+      s.count = n;
+      return sample_radii(s, seed);
+    };
+    DemSystem p = build_rubble_pile(params, sample, rho, spec.pile, seed, &pile_report, progress);
+    if (!pile_path.empty()) p.save(pile_path);
+    return p;
+  }();
+  std::ostringstream log;
+  if (pile_report.grains)
+    log << "rubble pile: " << pile_report.grains << " grains, radius " << pile_report.radius << " m, packing "
+        << pile_report.packing_fraction << " inside half the radius, surface gravity " << pile_report.surface_gravity
+        << " m/s^2, " << pile_report.simulated_time << " s (" << pile_report.simulated_time / pile_report.free_fall_time
+        << " free-fall times), KE " << pile_report.rest_ratio << "x the rest level\n";
+  else
+    log << "rubble pile: " << pile.size() << " grains, from " << pile_path << "\n";
+  CarvedPatch carved;
+  int k = 1;
+  for (;; ++k) {
+    const std::size_t per_tile = static_cast<std::size_t>(std::llround(static_cast<double>(spec.count) / (k * k)));
+    try {
+      carved = carve_patch(pile, params.Lx / k, per_tile);
+      break;
+    } catch (const std::invalid_argument& e) {
+      if (k >= 6) throw std::invalid_argument(std::string("carved bed: ") + e.what());
+    }
+  }
+  log << "carved: " << k << " x " << k << " copies of a " << params.Lx / k << " m column " << carved.depth
+      << " m high (" << carved.radii.size() << " grains each, " << carved.dropped
+      << " dropped at the periodic sides)\n";
+  DemParams unit_params = params;
+  unit_params.Lx = unit_params.Ly = params.Lx / k;
+  unit_params.floor = true;
+  DemSystem unit(unit_params, carved.radii, carved.positions, rho);
+  DemSystem s = k > 1 ? tile_bed(unit, k, k) : std::move(unit);
+  s.sort_spatially();
+  const double g = spec.stage_gravity.back();
+  s.set_acceleration([g](double) { return Vec3(0, 0, -g); });
+  double total_mass = 0;
+  for (std::size_t i = 0; i < s.size(); ++i) total_mass += s.mass(i);
+  const double ke_rest = spec.rest_ke * total_mass * g * s.constants().r_min;
+  const double t0 = s.time();
+  double ke = 0;
+  while (true) {
+    s.advance_to(s.time() + 0.25);
+    ke = s.kinetic_energy();
+    const double t = s.time() - t0;
+    if (progress) {
+      std::ostringstream m;
+      m.precision(3);
+      m << "settling the carved bed on the plane: " << t << " s of at most " << spec.last_stage_max_time << " s, KE "
+        << ke / ke_rest << "x the rest level";
+      progress(m.str());
+    }
+    if ((t >= spec.stage_min_time && ke < ke_rest) || t >= spec.last_stage_max_time) break;
+  }
+  const double settle_time = s.time() - t0;
+  log << "settled on the plane: g = " << g << " m/s^2, " << settle_time << " s, KE " << ke / ke_rest
+      << "x the rest level" << (ke < ke_rest ? "" : ", NOT at rest: the time limit reached") << "\n";
+  s.sort_spatially();
+  s.reset_clock(0.0);
+  s.mark_reference();
+  if (report) {
+    *report = measure_bed(s);
+    report->simulated_time = pile_report.simulated_time + settle_time;
+    report->steps = pile_report.steps + s.steps_taken();
+    report->stages = log.str();
+    report->rest_ratio = ke / ke_rest;
+  }
+  return s;
+}
+}  // namespace
+
 DemSystem build_bed(const DemParams& params, const BedSpec& spec, std::uint64_t seed,
                     BedReport* report, const BedProgressFn& progress, const BedCheckpoint& checkpoint) {
   validate(params);
+  if (spec.preparation == BedPreparation::carved)
+    return build_carved_bed(params, spec, seed, report, progress, checkpoint);
   if (spec.stage_gravity.empty())
     throw std::invalid_argument("BedSpec.stage_gravity: need at least one stage");
   const std::vector<double> radii = sample_radii(spec, seed);

@@ -10,10 +10,19 @@
 #include <vector>
 
 #include "components/dem/dem_system.hpp"
+#include "components/dem/rubble_pile.hpp"
 
 namespace tidesurf::dem {
 
+/// poured: a random column settled under stepped-down gravity. carved: the seed's rubble pile,
+/// a column carved from its centre and laid on the plane (rubble_pile.hpp).
+enum class BedPreparation { poured, carved };
+const char* to_string(BedPreparation p);
+BedPreparation parse_bed_preparation(const std::string& name);  ///< throws naming the choices
+
 struct BedSpec {
+  BedPreparation preparation = BedPreparation::poured;
+  RubblePileSpec pile;          ///< carved only
   std::size_t count = 7141;     ///< number of spheres (seed study)
   double r_min = 0.0596;        ///< m
   double r_max = 0.1786;        ///< m

@@ -10,6 +10,12 @@ void declare_patch_parameters(ParameterSet& p) {
   p.integer("particles", "7141", "Spheres in the bed (the seed's 7141 fill 8 x 8 m about 0.6 m deep; ~35000 for 3 m).")
       .range(2, 1e7);
   p.real("box", "m", "8 m", "Side of the square periodic patch (Lx = Ly).").above(0);
+  p.choice("preparation", {"poured", "carved"}, "poured",
+           "How the bed is made: poured (a random column settled under stepped-down gravity) or carved (the seed's: "
+           "a rubble pile collapsed under its own gravity, a column carved from its centre and laid on the plane; "
+           "docs/dem.md \"Carved beds\").");
+  p.integer("pile_grains", "11000", "carved: grains in the rubble pile (the seed's 'just over 11,000').")
+      .range(100, 1e7);
   p.real("r_min", "cm", "5.96 cm", "Smallest grain radius.").above(0);
   p.real("r_max", "cm", "17.86 cm", "Largest grain radius.").above(0);
   p.real("size_slope", "1", "3", "Cumulative power-law slope of the size distribution, N(>R) ~ R^-slope.").above(0);
@@ -94,6 +100,8 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
     p.fail("box", "the box must be at least " + std::to_string(min_box) + " m wide for r_max = " +
                       std::to_string(P.bed.r_max) + " m (3 neighbour cells of 2 r_max + skin)");
   P.bed.size_slope = p.real("size_slope");
+  P.bed.preparation = dem::parse_bed_preparation(p.string("preparation"));
+  P.bed.pile.count = static_cast<std::size_t>(p.integer("pile_grains"));
   P.bed.bulk_density = p.real("bulk_density");
   P.seed = static_cast<std::uint64_t>(p.integer("seed"));
   P.tilt_time = p.real("tilt_time");

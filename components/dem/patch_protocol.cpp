@@ -161,6 +161,13 @@ std::string bed_key(const PatchProtocol& p) {
     d.add_value(v);
   for (double g : b.stage_gravity) d.add_value(g);
   d.add_value(p.seed);
+  if (b.preparation == BedPreparation::carved) {  // poured beds keep their earlier keys
+    d.add(to_string(b.preparation));
+    d.add_value(static_cast<std::uint64_t>(b.pile.count));
+    for (double v : {b.pile.cloud_fraction, b.pile.G, b.pile.rest_ke, b.pile.min_free_fall_times,
+                     b.pile.max_free_fall_times})
+      d.add_value(v);
+  }
   // Revision of build_bed's recipe: 2 = grains sorted in space (sort_spatially). Beds cached
   // by an earlier revision are other (valid) beds for the same inputs, so they get another key.
   d.add_value(std::uint64_t{2});

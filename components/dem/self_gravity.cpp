@@ -19,8 +19,9 @@ SelfGravityMode parse_self_gravity_mode(const std::string& name) {
   if (name == "none") return SelfGravityMode::none;
   if (name == "slab") return SelfGravityMode::slab;
   if (name == "direct") return SelfGravityMode::direct;
+  if (name == "radial") return SelfGravityMode::radial;
   throw std::invalid_argument("self-gravity mode '" + name +
-                              "' is not known: valid choices are none, slab, direct");
+                              "' is not known: valid choices are none, slab, direct, radial");
 }
 
 const char* to_string(SelfGravityMode mode) {
@@ -28,6 +29,7 @@ const char* to_string(SelfGravityMode mode) {
     case SelfGravityMode::none: return "none";
     case SelfGravityMode::slab: return "slab";
     case SelfGravityMode::direct: return "direct";
+    case SelfGravityMode::radial: return "radial";
   }
   return "?";
 }
@@ -244,6 +246,36 @@ void direct(const Active& a, double Lx, double Ly, const SelfGravityOptions& o, 
   }
 }
 
+// ---- radial (a free rubble pile) ----------------------------------------------------------
+
+void radial(const Active& a, double G, std::vector<double>& ax, std::vector<double>& ay,
+            std::vector<double>& az) {
+  const std::size_t na = a.index.size();
+  double cx = 0, cy = 0, cz = 0;
+  for (std::size_t k = 0; k < na; ++k) {
+    cx += a.m[k] * a.x[k];
+    cy += a.m[k] * a.y[k];
+    cz += a.m[k] * a.z[k];
+  }
+  cx /= a.mass; cy /= a.mass; cz /= a.mass;
+  std::vector<std::pair<double, std::size_t>> order(na);  // (r^2, k): a total order
+  for (std::size_t k = 0; k < na; ++k) {
+    const double dx = a.x[k] - cx, dy = a.y[k] - cy, dz = a.z[k] - cz;
+    order[k] = {dx * dx + dy * dy + dz * dz, k};
+  }
+  std::sort(order.begin(), order.end());
+  double inside = 0;  // mass closer to the centre than the grain (itself excluded)
+  for (const auto& [r2, k] : order) {
+    // Softened at the grain's own radius: the few grains at the very centre stay finite.
+    const double r = std::max(std::sqrt(r2), a.soft[k]);
+    const double s = r2 > 0 ? -G * inside / (r * r * std::sqrt(r2)) : 0.0;
+    ax[a.index[k]] = s * (a.x[k] - cx);
+    ay[a.index[k]] = s * (a.y[k] - cy);
+    az[a.index[k]] = s * (a.z[k] - cz);
+    inside += a.m[k];
+  }
+}
+
 }  // namespace
 
 void self_gravity_acceleration(const Particles& p, double Lx, double Ly,
@@ -273,6 +305,8 @@ void self_gravity_acceleration(const Particles& p, double Lx, double Ly,
   const Active a = collect(p, o.softening_fraction);
   if (o.mode == SelfGravityMode::slab)
     slab(a, Lx, Ly, o.G, az);
+  else if (o.mode == SelfGravityMode::radial)
+    radial(a, o.G, ax, ay, az);
   else
     direct(a, Lx, Ly, o, threads, ax, ay, az);
 }

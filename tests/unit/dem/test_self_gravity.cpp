@@ -344,14 +344,15 @@ TEST(SelfGravity, LoftedParticlesTakeNoPart) {
 }
 
 TEST(SelfGravity, ParsesModeNames) {
-  for (SelfGravityMode md : {SelfGravityMode::none, SelfGravityMode::slab, SelfGravityMode::direct})
+  for (SelfGravityMode md : {SelfGravityMode::none, SelfGravityMode::slab, SelfGravityMode::direct,
+                             SelfGravityMode::radial})
     EXPECT_EQ(parse_self_gravity_mode(to_string(md)), md);
   try {
     parse_self_gravity_mode("Slab");
     FAIL() << "no exception";
   } catch (const std::invalid_argument& e) {
     EXPECT_STREQ(e.what(),
-                 "self-gravity mode 'Slab' is not known: valid choices are none, slab, direct");
+                 "self-gravity mode 'Slab' is not known: valid choices are none, slab, direct, radial");
   }
   EXPECT_THROW(parse_self_gravity_mode(""), std::invalid_argument);
 }
