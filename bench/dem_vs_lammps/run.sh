@@ -18,7 +18,7 @@ command -v lmp >/dev/null || { echo "lmp not found: apt-get install -y --no-inst
 
 # The engine's own sources only (the framework component files beside them need VTK etc.).
 srcs=$(printf "$root/components/dem/%s " dem_params.cpp dem_system.cpp dem_shortcuts.cpp \
-       dem_io.cpp neighbor_list.cpp bed_builder.cpp self_gravity.cpp thread_tuner.cpp)
+       dem_io.cpp neighbor_list.cpp bed_builder.cpp rubble_pile.cpp self_gravity.cpp thread_tuner.cpp)
 srcs="$srcs $root/framework/json.cpp $root/framework/errors.cpp"
 # The flags of the CMake build (TIDESURF_NATIVE); ARCH="" gives the generic x86-64 baseline.
 arch=${ARCH--march=native -ffp-contract=off}

@@ -24,7 +24,7 @@ seeds=(${SEEDS:-1})
 mkdir -p "$out" "$here/build"
 tool="$here/build/shortcut_error"
 ( cd "$here" && g++ -O3 -fno-math-errno -DNDEBUG -std=c++17 -fopenmp -I. -I/usr/include/eigen3 bench/shortcuts/shortcut_error.cpp \
-    components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,patch_protocol,self_gravity,thread_tuner}.cpp \
+    components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,rubble_pile,patch_protocol,self_gravity,thread_tuner}.cpp \
     framework/digest.cpp framework/json.cpp framework/errors.cpp -lz -o "$tool" )
 csv="$out/synthetic.csv"
 # shortcut_error's row has 8 more columns since the stiffness study (bench/shortcuts/stiffness.sh);

@@ -53,7 +53,7 @@ trap 'rm -rf "$src"' EXIT
 git -C "$here" archive HEAD components/dem framework | tar -x -C "$src"
 echo "compiling $tool (one job) with components/dem and framework of commit $(git -C "$here" rev-parse --short HEAD)" >&2
 g++ -O3 -fno-math-errno -DNDEBUG -std=c++17 -fopenmp -I"$src" -I/usr/include/eigen3 "$here/bench/shortcuts/shortcut_error.cpp" \
-    "$src"/components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,patch_protocol,self_gravity,thread_tuner}.cpp \
+    "$src"/components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,rubble_pile,patch_protocol,self_gravity,thread_tuner}.cpp \
     "$src"/framework/{digest,json,errors}.cpp -lz -o "$tool"
 csv="$out/stiffness.csv"
 [ -f "$csv" ] || echo "case,variant,seed,initial_slope_deg,slope_rise_deg,moved,max_displacement_m,steps,skipped_s,frozen,wall_s,expected_speed_m_s,tilt_h,settle_h,dt_s,k_n,prep_wall_s,bed_steps,encounter_steps" > "$csv"
