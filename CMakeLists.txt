@@ -27,6 +27,10 @@ find_package(VTK REQUIRED COMPONENTS CommonCore CommonDataModel IOXML)
 find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)   # JSON files written and read back
+# ERFA (liberfa-dev): the IAU SOFA routines as astropy uses them, for leap seconds, TDB - TT and
+# the calendar (framework/time_scales.cpp). Debian ships no CMake config for it.
+find_path(ERFA_INCLUDE_DIR erfa.h REQUIRED)
+find_library(ERFA_LIBRARY erfa REQUIRED)
 find_package(MPI COMPONENTS CXX)   # optional: runs across machines
 
 include(CheckCXXCompilerFlag)
@@ -59,8 +63,9 @@ target_include_directories(tidesurf_framework PUBLIC ${CMAKE_SOURCE_DIR})
 # Only the runner (manifest, version string) sees the revision, so a new commit recompiles one file.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/framework/runner.cpp PROPERTIES COMPILE_DEFINITIONS
   "TIDESURF_VERSION=\"${PROJECT_VERSION}\";TIDESURF_GIT_REVISION=\"${TIDESURF_GIT_REVISION}\"")
+target_include_directories(tidesurf_framework PRIVATE ${ERFA_INCLUDE_DIR})
 target_link_libraries(tidesurf_framework PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
-                      PRIVATE tidesurf_warnings)
+                      PRIVATE tidesurf_warnings ${ERFA_LIBRARY})
 
 # ---- components: one OBJECT library per family, so static registration survives linking ----
 set(TIDESURF_FAMILIES ephemeris body gravity spin surface dem resurfacing output study)

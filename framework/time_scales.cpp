@@ -1,6 +1,8 @@
 #include "framework/time_scales.hpp"
 
-#include <array>
+#include <erfa.h>
+#include <erfam.h>
+
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -12,11 +14,12 @@ namespace tidesurf {
 namespace {
 
 constexpr double kDay = 86400.0;
-constexpr double kTTminusTAI = 32.184;
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kTTminusTAI = ERFA_TTMTAI;  // 32.184 s exactly
 /// days_from_civil(2000, 1, 1): the J2000 calendar day counted from 1970-01-01.
 constexpr long long kJ2000CivilDay = 10957;
 constexpr long long kJ2000JulianDay = 2451545;
+/// MJD of 1970-01-01, the zero of the civil day count.
+constexpr long long kCivilZeroMjd = 40587;
 
 const char* kValidForms =
     "valid forms: '2029-04-13T21:46:12.746 TDB', '2029-04-13 21:46:12.746 TDB', "
@@ -27,34 +30,25 @@ const char* kValidForms =
   throw std::invalid_argument("cannot read epoch '" + text + "': " + why + "; " + kValidForms);
 }
 
-// Proleptic Gregorian calendar <-> day count from 1970-01-01 (H. Hinnant's algorithms, exact
-// integer arithmetic for any year).
-long long days_from_civil(long long y, unsigned m, unsigned d) {
-  y -= m <= 2;
-  const long long era = (y >= 0 ? y : y - 399) / 400;
-  const unsigned yoe = static_cast<unsigned>(y - era * 400);
-  const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-  const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-  return era * 146097 + static_cast<long long>(doe) - 719468;
+// Proleptic Gregorian calendar <-> day count from 1970-01-01, by ERFA (eraCal2jd, eraJd2cal:
+// whole days, exact in double, for years from -4799; the parser takes 4-digit years).
+// False when the date does not exist (month not 1-12, day not in the month).
+bool days_from_civil(long long y, unsigned m, unsigned d, long long& days) {
+  double mjd0 = 0, mjd = 0;
+  if (eraCal2jd(static_cast<int>(y), static_cast<int>(m), static_cast<int>(d), &mjd0, &mjd) != 0) return false;
+  days = static_cast<long long>(mjd) - kCivilZeroMjd;
+  return true;
 }
 
 void civil_from_days(long long z, long long& y, unsigned& m, unsigned& d) {
-  z += 719468;
-  const long long era = (z >= 0 ? z : z - 146096) / 146097;
-  const unsigned doe = static_cast<unsigned>(z - era * 146097);
-  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-  const unsigned mp = (5 * doy + 2) / 153;
-  d = doy - (153 * mp + 2) / 5 + 1;
-  m = mp < 10 ? mp + 3 : mp - 9;
-  y = static_cast<long long>(yoe) + era * 400 + (m <= 2);
-}
-
-bool is_leap(long long y) { return (y % 4 == 0 && y % 100 != 0) || y % 400 == 0; }
-
-unsigned days_in_month(long long y, unsigned m) {
-  static const unsigned n[12] = {31, 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
-  return m == 2 && is_leap(y) ? 29 : n[m - 1];
+  int iy = 0, im = 0, id = 0;
+  double fd = 0;
+  // Noon of the day: the JD's fraction stays clear of the day boundary.
+  if (eraJd2cal(ERFA_DJM0 + static_cast<double>(z + kCivilZeroMjd), 0.5, &iy, &im, &id, &fd) != 0)
+    throw std::invalid_argument("day " + std::to_string(z) + " from 1970-01-01 is outside ERFA's calendar range");
+  y = iy;
+  m = static_cast<unsigned>(im);
+  d = static_cast<unsigned>(id);
 }
 
 std::string upper(std::string s) {
@@ -152,7 +146,8 @@ TdbInstant parse_calendar(const std::string& text, const std::string& date, cons
   const long long year = std::stoll(ys);
   if (!all_digits(ds) || ds.size() > 2) fail(text, "day '" + ds + "' is not a number");
   const unsigned day = static_cast<unsigned>(std::stoi(ds));
-  if (day < 1 || day > days_in_month(year, month))
+  long long civil_day = 0;
+  if (day < 1 || !days_from_civil(year, month, day, civil_day))
     fail(text, "day " + ds + " does not exist in " + ys + "-" + std::to_string(month));
 
   // Time: hh:mm[:ss[.fff]] (empty = midnight).
@@ -176,7 +171,7 @@ TdbInstant parse_calendar(const std::string& text, const std::string& date, cons
     if (scale == TimeScale::UTC && hh == 23 && mm == 59 && year >= 1972) {
       long long ny;
       unsigned nm, nd;
-      civil_from_days(days_from_civil(year, month, day) + 1, ny, nm, nd);
+      civil_from_days(civil_day + 1, ny, nm, nd);
       leap_minute = tai_minus_utc(static_cast<int>(ny), static_cast<int>(nm), static_cast<int>(nd)) >
                     tai_minus_utc(static_cast<int>(year), static_cast<int>(month), static_cast<int>(day));
     }
@@ -184,7 +179,7 @@ TdbInstant parse_calendar(const std::string& text, const std::string& date, cons
       fail(text, "seconds '" + secs + "' are not below 60");
   }
   TdbInstant t;
-  t.day = days_from_civil(year, month, day) - kJ2000CivilDay;
+  t.day = civil_day - kJ2000CivilDay;
   t.sec = hh * 3600.0 + mm * 60.0 + ss - 43200.0;
   return to_tdb(t, scale, year, month, day);
 }
@@ -202,28 +197,26 @@ const char* to_string(TimeScale scale) {
 }
 
 double tdb_minus_tt(double t_j2000_s) {
-  const double g = (357.53 + 0.98560028 * (t_j2000_s / kDay)) * kDeg;
-  return 0.001657 * std::sin(g) + 0.000014 * std::sin(2.0 * g);
+  // ERFA's eraDtdb (Fairhead & Bretagnon 1990, the series SOFA and astropy use) at the
+  // geocentre: the observer terms are multiplied by u and v (0 here), so `ut` plays no part.
+  return eraDtdb(ERFA_DJ00, t_j2000_s / kDay, 0.0, 0.0, 0.0, 0.0);
 }
 
 double tai_minus_utc(int year, int month, int day) {
-  struct Step { int y, m; double dat; };
-  // IERS Bulletin C: TAI - UTC from the first day of the given month.
-  static const std::array<Step, 28> table{{
-      {1972, 1, 10}, {1972, 7, 11}, {1973, 1, 12}, {1974, 1, 13}, {1975, 1, 14}, {1976, 1, 15},
-      {1977, 1, 16}, {1978, 1, 17}, {1979, 1, 18}, {1980, 1, 19}, {1981, 7, 20}, {1982, 7, 21},
-      {1983, 7, 22}, {1985, 7, 23}, {1988, 1, 24}, {1990, 1, 25}, {1991, 1, 26}, {1992, 7, 27},
-      {1993, 7, 28}, {1994, 7, 29}, {1996, 1, 30}, {1997, 7, 31}, {1999, 1, 32}, {2006, 1, 33},
-      {2009, 1, 34}, {2012, 7, 35}, {2015, 7, 36}, {2017, 1, 37}}};
-  (void)day;
-  const int key = year * 12 + (month - 1);
-  if (key < table[0].y * 12)
+  // Before 1972 UTC ran at a rate offset from TAI (eraDat's drift terms need the time of day,
+  // and eraUtctai's days of varying length); the epochs here never need it.
+  if (year < 1972)
     throw std::invalid_argument("UTC before 1972-01-01 (" + std::to_string(year) + "-" +
                                 std::to_string(month) +
-                                ") is not supported (no leap-second table); give the epoch in TT or TDB");
-  double dat = table[0].dat;
-  for (const Step& s : table)
-    if (key >= s.y * 12 + (s.m - 1)) dat = s.dat;
+                                ") is not supported (UTC then drifted against TAI); give the epoch in TT or TDB");
+  double dat = 0;
+  // ERFA's table (IERS Bulletin C). Status +1, "dubious year", is returned for dates more than
+  // five years past the library's release: no leap second announced since then is known.
+  const int status = eraDat(year, month, day, 0.0, &dat);
+  if (status < 0)
+    throw std::invalid_argument("UTC date " + std::to_string(year) + "-" + std::to_string(month) + "-" +
+                                std::to_string(day) + " is not valid (ERFA eraDat status " +
+                                std::to_string(status) + ")");
   return dat;
 }
 

@@ -5,15 +5,17 @@
 // 1 mm along a 7.4 km/s track; `TdbInstant` keeps whole days and seconds apart so that
 // differences between nearby epochs (table rows minus the perigee epoch) stay exact to ~1e-11 s.
 //
-// Accepted scales: TDB, TT, TAI, UTC.
-//  - TT -> TDB: TDB - TT = 0.001657 sin g + 0.000014 sin 2g s, g = 357.53 + 0.98560028 (JD_TT -
-//    2451545) deg (USNO Circular 179, eq. 2.6). The periodic term is below 1.7 ms; the formula
-//    omits planetary terms of up to ~20 us (SLALIB rcc), so it is good to a few tens of us.
-//  - TAI -> TT: TT = TAI + 32.184 s exactly.
-//  - UTC -> TAI: leap-second table from 1972-01-01 (10 s) to 2017-01-01 (37 s, the last one
-//    announced as of writing). Dates after 2017 assume no further leap second, so
-//    TT - UTC = 69.184 s; if IERS announces one before 2029 the UTC conversion of 2029 epochs is
-//    off by 1 s (TDB and TT input are unaffected). UTC before 1972 is rejected.
+// Accepted scales: TDB, TT, TAI, UTC. The conversions and the calendar are ERFA's (liberfa,
+// the IAU SOFA routines that astropy uses):
+//  - TT -> TDB: TDB - TT by eraDtdb (Fairhead & Bretagnon 1990 series) at the geocentre; the
+//    periodic term is about 1.66 ms (1.62 ms at the 2029 perigee). Observer terms (up to 2 us
+//    on the Earth's surface) are left out: the epochs here are geocentric or barycentric.
+//  - TAI -> TT: TT = TAI + 32.184 s exactly (ERFA_TTMTAI).
+//  - UTC -> TAI: eraDat's leap-second table (ERFA 2.0.0: 10 s from 1972-01-01 to 37 s from
+//    2017-01-01). Later dates assume no further leap second, so TT - UTC = 69.184 s in 2029; if
+//    IERS announces one before 2029 the UTC conversion of 2029 epochs is off by 1 s until
+//    liberfa is updated (TDB and TT input are unaffected). UTC before 1972 is rejected.
+//  - Calendar: proleptic Gregorian by eraCal2jd / eraJd2cal.
 #pragma once
 
 #include <string>
@@ -69,8 +71,8 @@ std::string format_epoch_tdb(double t_j2000_s, int decimals = 3);
 /// changes the result by < 1e-12 s).
 double tdb_minus_tt(double t_j2000_s);
 
-/// TAI - UTC in seconds on the UTC calendar date (leap-second table, 1972-2017; 37 s after).
-/// Throws std::invalid_argument before 1972-01-01.
+/// TAI - UTC in seconds on the UTC calendar date (ERFA's eraDat: 10 s in 1972 ... 37 s from
+/// 2017). Throws std::invalid_argument before 1972-01-01 or for a date that does not exist.
 double tai_minus_utc(int year, int month, int day);
 
 }  // namespace tidesurf

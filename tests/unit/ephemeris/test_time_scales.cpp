@@ -2,6 +2,7 @@
 // offsets, leap seconds, formatting, and the error messages for bad input.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -56,15 +57,15 @@ TEST(TimeScales, ApophisPerigeeEpoch) {
 }
 
 TEST(TimeScales, TerrestrialTimeAndTai) {
-  // TDB - TT: periodic, amplitude 1.657 ms + 0.014 ms; at the perigee date g ~ 99 deg.
+  // TDB - TT (ERFA eraDtdb, geocentre): periodic, about 1.66 ms; 1.6217 ms at the perigee.
   const double tdb = parse_epoch("2029-04-13T21:46:12.746 TDB");
   const double tt = parse_epoch("2029-04-13T21:46:12.746 TT");
   // Both are doubles near 9.2e8 s (ulp 1.2e-7 s): 2.5e-7 s is two ulp.
   EXPECT_NEAR(tt - tdb, tdb_minus_tt(tdb), 2.5e-7);
-  EXPECT_NEAR(tdb_minus_tt(tdb), 1.64e-3, 0.02e-3);
+  EXPECT_NEAR(tdb_minus_tt(tdb), 1.6217e-3, 0.0001e-3);
   double peak = 0;
   for (double t = 0; t < 366.0 * 86400.0; t += 3600.0) peak = std::max(peak, std::abs(tdb_minus_tt(t)));
-  EXPECT_NEAR(peak, 1.657e-3, 0.015e-3);  // stated bound: < 1.7 ms
+  EXPECT_NEAR(peak, 1.6427e-3, 0.0001e-3);  // in 2000; below 1.7 ms in any year
   // TT = TAI + 32.184 s exactly.
   EXPECT_NEAR(parse_epoch("2029-04-13T21:45:40.562 TAI") - parse_epoch("2029-04-13T21:46:12.746 TT"), 0.0, 2.5e-7);
 }
@@ -123,4 +124,59 @@ TEST(TimeScales, BadEpochsAreRejectedWithTheValidForms) {
   EXPECT_NE(message_of("29-04-13 TDB").find("year '29' is not 4 digits"), std::string::npos);
   EXPECT_NE(message_of("2029-04-13T21h46 TDB").find("is not hh:mm[:ss.sss]"), std::string::npos);
   EXPECT_THROW(julian_date_to_j2000_s(NAN), std::invalid_argument);
+}
+
+namespace {
+// Seconds from b to a, from the instants' whole days and seconds (no rounding to one double).
+double seconds_between(const std::string& a, const std::string& b) {
+  const TdbInstant x = parse_epoch_instant(a), y = parse_epoch_instant(b);
+  return static_cast<double>(x.day - y.day) * 86400.0 + (x.sec - y.sec);
+}
+}  // namespace
+
+// Values astropy documents, converted here through ERFA as astropy does. Source: astropy's
+// astropy/time/tests/test_basic.py, TestBasic.test_transforms_no_location (the SOFA "Time
+// Scale and Calendar Tools" cookbook example, sofa_ts_c.pdf, at the geocentre):
+// UTC 2006-01-15 21:24:37.5 = TAI 21:25:10.5000000 = TT 21:25:42.6840000
+// = TDB 21:25:42.6843725 (printed to 1e-7 s).
+TEST(TimeScales, AstropyDocumentedTransforms) {
+  const std::string utc = "2006-01-15T21:24:37.5 UTC";
+  EXPECT_NEAR(seconds_between(utc, "2006-01-15T21:25:10.5 TAI"), 0.0, 1e-9);
+  EXPECT_NEAR(seconds_between(utc, "2006-01-15T21:25:42.684 TT"), 0.0, 1e-9);
+  EXPECT_NEAR(seconds_between(utc, "2006-01-15T21:25:42.6843725 TDB"), 0.0, 0.6e-7);
+  EXPECT_EQ(tai_minus_utc(2006, 1, 15), 33.0);
+  // astropy's test_utc_leap_sec: 2012-06-30 ends with 23:59:60, so from 23:59:59 to the next
+  // midnight is 2 s; a 61st second on another day is refused (astropy rolls it over, with a
+  // warning; an epoch here must exist).
+  EXPECT_NEAR(seconds_between("2012-07-01T00:00:00 UTC", "2012-06-30T23:59:59 UTC"), 2.0, 1e-9);
+  EXPECT_NEAR(seconds_between("2012-06-30T23:59:60.999 UTC", "2012-06-30T23:59:59.9 UTC"), 1.099, 1e-9);
+  EXPECT_NE(message_of("2012-06-01T23:59:60 UTC").find("are not below 60"), std::string::npos);
+  EXPECT_EQ(tai_minus_utc(2012, 6, 30), 34.0);
+  EXPECT_EQ(tai_minus_utc(2012, 7, 1), 35.0);
+}
+
+// Against the present results: the series tidesurf used before ERFA (USNO Circular 179 eq. 2.6,
+// two terms) stated "good to a few tens of us"; eraDtdb, with the planetary terms, departs from
+// it by at most 36.1 us over 1990-2050 (sampled hourly in a throwaway program; the test samples
+// every 25 h), by -10.9 us at the 2029 perigee. Epochs given
+// in TDB (every scenario's) do not pass through it and are unchanged to the bit.
+TEST(TimeScales, ErfaAgainstThePreviousSeries) {
+  const double kDeg = 3.14159265358979323846 / 180.0;
+  auto usno = [&](double t) {
+    const double g = (357.53 + 0.98560028 * (t / 86400.0)) * kDeg;
+    return 0.001657 * std::sin(g) + 0.000014 * std::sin(2.0 * g);
+  };
+  double worst = 0;
+  for (double t = -10 * 365.25 * 86400.0; t <= 50 * 365.25 * 86400.0; t += 86400.0 + 3600.0)  // daily, drifting
+    worst = std::max(worst, std::abs(tdb_minus_tt(t) - usno(t)));
+  EXPECT_GT(worst, 20e-6);  // the planetary terms are there
+  EXPECT_LT(worst, 40e-6);
+  const double perigee = parse_epoch("2029-04-13T21:46:12.746 TDB");
+  EXPECT_NEAR(tdb_minus_tt(perigee) - usno(perigee), -10.9e-6, 0.1e-6);
+  // TDB input is the instant itself; the calendar (now eraCal2jd / eraJd2cal) is unchanged.
+  EXPECT_NEAR(perigee, 10695.0 * 86400.0 + 35172.746, 2.5e-7);
+  EXPECT_EQ(format_epoch_tdb(perigee, 6), "2029-04-13T21:46:12.746000 TDB");
+  EXPECT_EQ(parse_epoch("1600-03-01T12:00:00 TDB"), -146037.0 * 86400.0);  // Python's date arithmetic
+  // UTC at the perigee: TT - UTC = 69.184 s (ERFA's table ends with 37 s from 2017).
+  EXPECT_NEAR(seconds_between("2029-04-13T21:45:03.560 UTC", "2029-04-13T21:46:12.744 TT"), 0.0, 1e-9);
 }
