@@ -13,7 +13,7 @@ void require(bool ok, const char* name, double value, const char* valid) {
   if (!ok) {
     std::ostringstream m;
     m << "DemParams." << name << " = " << value << " is invalid: must be " << valid;
-    throw std::invalid_argument(m.str());
+    throw DemParamError(name, m.str());
   }
 }
 }  // namespace

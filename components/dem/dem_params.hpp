@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 namespace tidesurf::dem {
@@ -99,7 +100,14 @@ inline PairScale pair_scale(double mu, double mu_ref) {
 const char* to_string(ContactLaw law);
 ContactLaw parse_contact_law(const std::string& name);
 
-/// Validates `p` (throws std::invalid_argument naming the parameter and the valid range).
+/// A DemParams field out of its range; `field` is its name in DemParams (e.g. "eps_n").
+struct DemParamError : std::invalid_argument {
+  DemParamError(const std::string& field_name, const std::string& message)
+      : std::invalid_argument(message), field(field_name) {}
+  std::string field;
+};
+
+/// Validates `p` (throws DemParamError naming the parameter and the valid range).
 void validate(const DemParams& p);
 
 /// Derives k_n, dt and the dashpot factors from `p` and the extreme grain sizes.

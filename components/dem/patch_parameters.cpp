@@ -124,8 +124,15 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
   P.self_gravity.mode = dem::parse_self_gravity_mode(p.string("self_gravity"));
   try {
     dem::validate(P.params);
-  } catch (const std::invalid_argument& e) {
-    p.fail("eps_n", std::string("invalid DEM parameters: ") + e.what());
+  } catch (const dem::DemParamError& e) {
+    // The scenario key of the DemParams field (the others are not scenario parameters).
+    static const std::pair<const char*, const char*> keys[] = {
+        {"Lx", "box"}, {"Ly", "box"}, {"max_overlap_fraction", "max_overlap"}};
+    std::string key = e.field;
+    for (const auto& [field, k] : keys)
+      if (e.field == field) key = k;
+    if (!p.has(key)) key = "box";
+    p.fail(key, std::string("invalid DEM parameters: ") + e.what());
   }
   return P;
 }
