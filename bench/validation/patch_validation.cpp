@@ -1,0 +1,151 @@
+// Validation of the patch's reductions and shortcuts on beds that move grains (issue 15 item 4,
+// docs/accuracy-vs-speed.md "Near failure"): one patch through the real protocol (run_patch:
+// bed, 4 h tilt, 2 h settle, 6 h encounter) under a synthetic drive that pushes the slope past
+// the failure range, observed as dem.patch observes it (moved grains of the top layer and the
+// resurfaced area). Appends one CSV row per run.
+//
+//   patch_validation KEY=VALUE ...   (defaults in brackets)
+//     variant=full|tilt_reuse|skip_fine|short_prep|half_box   [full]
+//       tilt_reuse  the bed tilted for slope - 0.9 deg (a donor of the same 2 deg step) is reused
+//       skip_fine   quiescent skip 1e-4 (rest_acceleration 2e-5) in the encounter
+//       short_prep  tilt 1 h and settle 0.5 h instead of 4 h and 2 h
+//       half_box    box/2 with count/4 grains (4 x 4 m for the full 8 x 8 m)
+//     contact=seed_table|<expected speed m/s> [seed_table]  prep=poured|carved [poured]
+//     box=<m> [8]  count=<grains> [7141]  seed=<n> [1]
+//     slope=<deg> [38]  rise=<deg> [1.5]  g=<m/s^2> [2.5e-5]
+//     out=<csv> []  cache=<bed cache> [out/validation/beds]  work=<folder> [out/validation/work]
+// The drive: |g| constant, the slope rising by `rise` as a Gaussian of 30 min sigma centred in
+// the 6 h window (as bench/shortcuts), downslope direction +x.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <string>
+
+#include "components/dem/patch_protocol.hpp"
+#include "components/resurfacing/resurfaced_area.hpp"
+
+using namespace tidesurf;
+using namespace tidesurf::dem;
+
+namespace {
+
+constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kWindow = 6 * 3600.0, kSigma = 1800.0;
+
+std::map<std::string, std::string> parse_args(int argc, char** argv) {
+  std::map<std::string, std::string> a = {
+      {"variant", "full"}, {"contact", "seed_table"}, {"prep", "poured"}, {"box", "8"},
+      {"count", "7141"},   {"seed", "1"},             {"slope", "38"},    {"rise", "1.5"},
+      {"g", "2.5e-5"},     {"out", ""},               {"cache", "out/validation/beds"},
+      {"work", "out/validation/work"}};
+  for (int i = 1; i < argc; ++i) {
+    const std::string s = argv[i];
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || !a.count(s.substr(0, eq))) {
+      std::fprintf(stderr, "patch_validation: bad argument '%s' (KEY=VALUE; keys:", argv[i]);
+      for (const auto& kv : a) std::fprintf(stderr, " %s", kv.first.c_str());
+      std::fprintf(stderr, ")\n");
+      std::exit(2);
+    }
+    a[s.substr(0, eq)] = s.substr(eq + 1);
+  }
+  return a;
+}
+
+double number(const std::map<std::string, std::string>& a, const std::string& key) {
+  char* end = nullptr;
+  const double v = std::strtod(a.at(key).c_str(), &end);
+  if (end == a.at(key).c_str() || *end != '\0' || !std::isfinite(v)) {
+    std::fprintf(stderr, "patch_validation: %s=%s is not a number\n", key.c_str(), a.at(key).c_str());
+    std::exit(2);
+  }
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const auto a = parse_args(argc, argv);
+  const std::string variant = a.at("variant");
+  const double slope = number(a, "slope"), rise = number(a, "rise"), g = number(a, "g");
+  PatchProtocol P;
+  P.params.Lx = P.params.Ly = number(a, "box");
+  P.bed.count = static_cast<std::size_t>(number(a, "count"));
+  if (a.at("contact") == "seed_table")
+    P.params.contact_law = ContactLaw::seed_table;
+  else
+    P.params.expected_speed = number(a, "contact");
+  P.bed.preparation = parse_bed_preparation(a.at("prep"));
+  P.seed = static_cast<std::uint64_t>(number(a, "seed"));
+  P.checkpoint_minutes = 10.0;
+  P.threads = 1;
+  P.cache_dir = a.at("cache");
+  double donor_slope = slope;
+  if (variant == "tilt_reuse") {
+    donor_slope = slope - 0.9;
+    P.tilt_reuse_deg = 2.0;
+  } else if (variant == "skip_fine") {
+    P.quiescent.wake_change = 1e-4;
+    P.quiescent.rest_acceleration = 2e-5;
+  } else if (variant == "short_prep") {
+    P.tilt_time = 3600.0;
+    P.settle_time = 1800.0;
+  } else if (variant == "half_box") {
+    P.params.Lx = P.params.Ly = 0.5 * P.params.Lx;
+    P.bed.count = P.bed.count / 4;
+  } else if (variant != "full") {
+    std::fprintf(stderr, "patch_validation: variant=%s: use full, tilt_reuse, skip_fine, short_prep or half_box\n",
+                 variant.c_str());
+    return 2;
+  }
+  auto drive_for = [=](double s0) {
+    return [=](double t) {
+      const double u = (t - 0.5 * kWindow) / kSigma;
+      const double s = (s0 + rise * std::exp(-0.5 * u * u)) * kDeg;
+      return Vec3(g * std::sin(s), 0.0, -g * std::cos(s));
+    };
+  };
+  char name[256];
+  std::snprintf(name, sizeof name, "%s_%s_%s_%gm_%zu_s%llu_%g_%g", variant.c_str(), a.at("contact").c_str(),
+                a.at("prep").c_str(), P.params.Lx, P.bed.count, static_cast<unsigned long long>(P.seed), slope, rise);
+  const std::string work = a.at("work") + "/" + name;
+  const auto t0 = std::chrono::steady_clock::now();
+  PatchCallbacks cb;
+  cb.log = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
+  if (variant == "tilt_reuse") {  // the donor patch tilts the shared bed first (its encounter is not run)
+    PatchProtocol donor = P;
+    run_patch(donor, drive_for(donor_slope), 0.0, 60.0, work + "_donor", cb);
+  }
+  const double prep0 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  PatchRun run = run_patch(P, drive_for(slope), 0.0, kWindow, work, cb);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - prep0;
+  PatchBox box{P.params.Lx, P.params.Ly, true};
+  const auto in_top = top_layer_flags(run.radius, run.start_position, box, TopLayerOptions{});
+  const auto moved = moved_flags(run.radius, run.displacement, P.threshold);
+  const ResurfacedArea area = resurfaced_area(run.radius, run.start_position, run.displacement, in_top, moved, box);
+  long peak_moving = 0;
+  for (const MovedRow& r : run.rows) peak_moving = std::max(peak_moving, r.moving);
+  const long moved_all = run.rows.empty() ? 0 : run.rows.back().moved;
+  std::printf("%s: %ld grains moved (%zu in the top layer), %.3f %% resurfaced, peak %ld moving, %.0f s wall, "
+              "porosity %.3f, depth %.3f m\n",
+              name, moved_all, area.n_counted, area.percent, peak_moving, wall, run.bed.porosity, run.bed.depth);
+  if (!a.at("out").empty()) {
+    const bool fresh = !std::filesystem::exists(a.at("out"));
+    std::ofstream o(a.at("out"), std::ios::app);
+    if (fresh)
+      o << "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,peak_moving,"
+           "skipped_s,steps,wall_s,porosity,depth_m\n";
+    char row[512];
+    std::snprintf(row, sizeof row, "%s,%s,%s,%g,%zu,%llu,%g,%g,%g,%ld,%zu,%.4f,%ld,%.0f,%lld,%.0f,%.4f,%.4f\n",
+                  variant.c_str(), a.at("contact").c_str(), a.at("prep").c_str(), P.params.Lx, run.radius.size(),
+                  static_cast<unsigned long long>(P.seed), slope, rise, g, moved_all, area.n_counted, area.percent,
+                  peak_moving, run.skipped_time, static_cast<long long>(run.steps_this_run), wall, run.bed.porosity,
+                  run.bed.depth);
+    o << row;
+  }
+  return 0;
+}
