@@ -1,77 +1,95 @@
 #include "components/dem/patch_parameters.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
 namespace tidesurf {
 
+namespace {
+// The defaults are the engine's own (DemParams, BedSpec, PatchProtocol): written here in the
+// declared unit, so the two cannot drift apart.
+std::string text(double value_in_unit, const std::string& unit = "") {
+  char b[64];
+  std::snprintf(b, sizeof b, "%.15g", value_in_unit);
+  std::string t = b;
+  const auto e = t.find("e-0");
+  if (e != std::string::npos) t.erase(e + 2, 1);  // 1e-05 -> 1e-5
+  return unit.empty() ? t : t + " " + unit;
+}
+}  // namespace
+
 void declare_patch_parameters(ParameterSet& p) {
-  p.integer("particles", "7141", "Spheres in the bed (the seed's 7141 fill 8 x 8 m about 0.6 m deep; ~35000 for 3 m).")
+  const dem::DemParams d;
+  const dem::BedSpec b;
+  const dem::PatchProtocol P;
+  const dem::QuiescentSkip q;
+  p.integer("particles", text(static_cast<double>(b.count)), "Spheres in the bed (the seed's 7141 fill 8 x 8 m about 0.6 m deep; ~35000 for 3 m).")
       .range(2, 1e7);
-  p.real("box", "m", "8 m", "Side of the square periodic patch (Lx = Ly).").above(0);
-  p.choice("preparation", {"poured", "carved"}, "poured",
+  p.real("box", "m", text(d.Lx, "m"), "Side of the square periodic patch (Lx = Ly).").above(0);
+  p.choice("preparation", {"poured", "carved"}, dem::to_string(b.preparation),
            "How the bed is made: poured (a random column settled under stepped-down gravity) or carved (the seed's: "
            "a rubble pile collapsed under its own gravity, a column carved from its centre and laid on the plane; "
            "docs/dem.md \"Carved beds\").");
-  p.integer("pile_grains", "11000", "carved: grains in the rubble pile (the seed's 'just over 11,000').")
+  p.integer("pile_grains", text(static_cast<double>(b.pile.count)), "carved: grains in the rubble pile (the seed's 'just over 11,000').")
       .range(100, 1e7);
-  p.real("r_min", "cm", "5.96 cm", "Smallest grain radius.").above(0);
-  p.real("r_max", "cm", "17.86 cm", "Largest grain radius.").above(0);
-  p.real("size_slope", "1", "3", "Cumulative power-law slope of the size distribution, N(>R) ~ R^-slope.").above(0);
-  p.real("bulk_density", "g/cm^3", "2.2 g/cm^3", "Target bulk density of the bed (sets the grain density).").above(0);
-  p.integer("seed", "1", "Bed seed (beds are cached by their parameters and seed).").at_least(0);
-  p.real("eps_n", "1", "0.55", "Normal coefficient of restitution.").range(1e-6, 1);
-  p.real("eps_t", "1", "0.55", "Tangential coefficient of restitution (sets the tangential dashpot).").range(1e-6, 1);
-  p.real("mu_s", "1", "1.0", "Static friction coefficient.").at_least(0);
-  p.real("mu_r", "1", "1.05", "Rolling friction coefficient.").at_least(0);
-  p.real("mu_t", "1", "1.3", "Twisting friction coefficient.").at_least(0);
-  p.real("beta", "1", "0.7", "Shape parameter (contact radius / R_r) of rolling and twisting.").above(0);
-  p.choice("contact_law", {"constant_stiffness", "seed_table"}, "constant_stiffness",
+  p.real("r_min", "cm", text(b.r_min * 100, "cm"), "Smallest grain radius.").above(0);
+  p.real("r_max", "cm", text(b.r_max * 100, "cm"), "Largest grain radius.").above(0);
+  p.real("size_slope", "1", text(b.size_slope), "Cumulative power-law slope of the size distribution, N(>R) ~ R^-slope.").above(0);
+  p.real("bulk_density", "g/cm^3", text(b.bulk_density / 1000, "g/cm^3"), "Target bulk density of the bed (sets the grain density).").above(0);
+  p.integer("seed", text(static_cast<double>(P.seed)), "Bed seed (beds are cached by their parameters and seed).").at_least(0);
+  p.real("eps_n", "1", text(d.eps_n), "Normal coefficient of restitution.").range(1e-6, 1);
+  p.real("eps_t", "1", text(d.eps_t), "Tangential coefficient of restitution (sets the tangential dashpot).").range(1e-6, 1);
+  p.real("mu_s", "1", text(d.mu_s), "Static friction coefficient.").at_least(0);
+  p.real("mu_r", "1", text(d.mu_r), "Rolling friction coefficient.").at_least(0);
+  p.real("mu_t", "1", text(d.mu_t), "Twisting friction coefficient.").at_least(0);
+  p.real("beta", "1", text(d.beta), "Shape parameter (contact radius / R_r) of rolling and twisting.").above(0);
+  p.choice("contact_law", {"constant_stiffness", "seed_table"}, dem::to_string(d.contact_law),
            "constant_stiffness: one k_n for every pair (expected_speed's overlap rule, or k_n). seed_table: k_n "
            "proportional to the reduced mass and C_t = C_n, which reproduces the seed's Table 1 (C_n = C_t in "
            "[9.78, 263] kg/s): one natural frequency for every pair, dt ~7 ms (docs/dem.md \"The seed's contact\").");
-  p.real("seed_damping_min", "kg/s", "9.78 kg/s",
+  p.real("seed_damping_min", "kg/s", text(d.seed_damping_min, "kg/s"),
          "seed_table: C_n = C_t of two smallest grains (the table's lower end); sets the common natural frequency.")
       .above(0);
-  p.real("expected_speed", "m/s", "0.02 m/s", "Largest expected impact speed, for the overlap rule of k_n.").above(0);
-  p.real("max_overlap", "1", "0.01", "Overlap allowed at the expected speed, fraction of the smallest radius.")
+  p.real("expected_speed", "m/s", text(d.expected_speed, "m/s"), "Largest expected impact speed, for the overlap rule of k_n.").above(0);
+  p.real("max_overlap", "1", text(d.max_overlap_fraction), "Overlap allowed at the expected speed, fraction of the smallest radius.")
       .range(1e-5, 0.2);
-  p.real("k_n", "N/m", "0 N/m", "Normal stiffness (0: from the overlap rule; seed_table: of two smallest grains, 0: from seed_damping_min).").at_least(0);
-  p.real("steps_per_collision", "1", "30", "N in dt = (pi/N) sqrt(mu_min/k_n).").at_least(5);
-  p.real("dt", "s", "0 s", "Timestep (0: from the rule above).").at_least(0);
-  p.real("tilt_time", "h", "4 h", "Time over which the acceleration turns from the bed normal to the facet's.").at_least(0);
-  p.real("settle_time", "h", "2 h", "Settling under the facet's initial acceleration before the encounter.").at_least(0);
-  p.real("threshold", "1", "0.5", "A grain moved significantly when its displacement exceeds threshold x R.").above(0);
+  p.real("k_n", "N/m", text(d.k_n, "N/m"), "Normal stiffness (0: from the overlap rule; seed_table: of two smallest grains, 0: from seed_damping_min).").at_least(0);
+  p.real("steps_per_collision", "1", text(d.steps_per_collision), "N in dt = (pi/N) sqrt(mu_min/k_n).").at_least(5);
+  p.real("dt", "s", text(d.dt, "s"), "Timestep (0: from the rule above).").at_least(0);
+  p.real("tilt_time", "h", text(P.tilt_time / 3600, "h"), "Time over which the acceleration turns from the bed normal to the facet's.").at_least(0);
+  p.real("settle_time", "h", text(P.settle_time / 3600, "h"), "Settling under the facet's initial acceleration before the encounter.").at_least(0);
+  p.real("threshold", "1", text(P.threshold), "A grain moved significantly when its displacement exceeds threshold x R.").above(0);
   p.real("top_layer", "1", "3", "Depth of the observed top layer, in units of R_max.").above(0);
-  p.real("record_interval", "s", "60 s", "Rows of moved.csv during the encounter.").above(0);
+  p.real("record_interval", "s", text(P.record_interval, "s"), "Rows of moved.csv during the encounter.").above(0);
   p.real("snapshot_interval", "s", "0 s", "Particle snapshots in particles.pvd (0: none; < 0: start and end only).");
-  p.real("checkpoint_minutes", "min", "10 min", "Wall time between checkpoints of the bed build, tilt, settle and encounter (0: stage ends only); a rerun resumes from the last.").at_least(0);
-  p.real("tilt_reuse", "deg", "0 deg",
+  p.real("checkpoint_minutes", "min", text(P.checkpoint_minutes, "min"), "Wall time between checkpoints of the bed build, tilt, settle and encounter (0: stage ends only); a rerun resumes from the last.").at_least(0);
+  p.real("tilt_reuse", "deg", text(P.tilt_reuse_deg, "deg"),
          "Shortcut: patches whose initial slope rounds to the same value at this step (and |g| within 1 %) reuse "
          "one tilted bed (0: only identical ones).")
       .at_least(0);
-  p.real("quiescent_skip", "1", "0",
+  p.real("quiescent_skip", "1", text(q.wake_change),
          "Shortcut: while the bed is at rest, skip simulated time until the drive has changed by this fraction of "
          "|g| (0: off). 1e-4 with rest_acceleration 2e-5 matched full runs near failure at expected_speed 0.002 and "
          "0.006 m/s but not at 0.02 m/s (38 deg: 11 moved against 2); 1e-3 (0.06 deg of tilt) set off a false "
          "landslide (docs/dem.md).")
       .range(0, 0.1);
-  p.boolean("quiescent_all_stages", "false", "Quiescent skip also in the tilt and settle (faster, but a bed tilted "
+  p.boolean("quiescent_all_stages", P.quiescent_all_stages ? "true" : "false", "Quiescent skip also in the tilt and settle (faster, but a bed tilted "
             "in jumps ends in a different state; by default they run in full and are shared via tilt_reuse).");
-  p.real("rest_speed", "m/s", "1e-5 m/s", "Quiescent skip: at rest needs every grain slower than this "
+  p.real("rest_speed", "m/s", text(q.rest_speed, "m/s"), "Quiescent skip: at rest needs every grain slower than this "
          "(translation and R|w|).").above(0);
-  p.real("rest_acceleration", "1", "1e-4", "Quiescent skip: at rest also needs the median net acceleration "
+  p.real("rest_acceleration", "1", text(q.rest_acceleration), "Quiescent skip: at rest also needs the median net acceleration "
          "|F/m + g| below this fraction of |g| (at most half of quiescent_skip).").above(0);
-  p.real("skip_displacement", "m", "1e-4 m", "Quiescent skip: a jump is at most this over the fastest grain's "
+  p.real("skip_displacement", "m", text(q.skip_displacement, "m"), "Quiescent skip: a jump is at most this over the fastest grain's "
          "speed long (bounds the travel a jump can miss).").above(0);
-  p.real("freeze_depth", "m", "0 m", "Shortcut: freeze the grains whose centre lies deeper than this below the bed "
+  p.real("freeze_depth", "m", text(P.freeze_depth, "m"), "Shortcut: freeze the grains whose centre lies deeper than this below the bed "
          "surface when the tilt starts (0: off).").at_least(0);
-  p.choice("self_gravity", {"none", "slab", "direct"}, "none",
+  p.choice("self_gravity", {"none", "slab", "direct"}, dem::to_string(P.self_gravity.mode),
            "Patch self-gravity beyond the tape's (which holds the layer's mean pull at the surface): slab = "
            "4 pi G sigma_above upward, direct = pairwise sum + far field (O(N^2), at each neighbour rebuild).");
   p.path("cache_dir", "", "Folder of cached beds and tilted beds (default: DIR/bed_cache).").optional_value();
-  p.integer("threads", "0", "Threads of one patch (0: automatic, one or all, whichever is measured faster as the run goes: two threads run ~30x slower than one while another job holds a core; results do not depend on it).").at_least(0);
+  p.integer("threads", text(P.threads), "Threads of one patch (0: automatic, one or all, whichever is measured faster as the run goes: two threads run ~30x slower than one while another job holds a core; results do not depend on it).").at_least(0);
 }
 
 dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& out_dir) {
