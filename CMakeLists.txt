@@ -68,7 +68,7 @@ target_link_libraries(tidesurf_framework PUBLIC Eigen3::Eigen yaml-cpp OpenMP::O
                       PRIVATE tidesurf_warnings ${ERFA_LIBRARY})
 
 # ---- components: one OBJECT library per family, so static registration survives linking ----
-set(TIDESURF_FAMILIES ephemeris body gravity spin surface dem resurfacing output study)
+set(TIDESURF_FAMILIES ephemeris body gravity spin surface dem resurfacing output)
 set(TIDESURF_COMPONENT_LIBS "")
 foreach(family IN LISTS TIDESURF_FAMILIES)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/components/${family}/*.cpp)

@@ -52,6 +52,9 @@ struct RunContext {
   /// Sum a vector of doubles over ranks, result on every rank (no-op on one process).
   std::function<void(std::vector<double>&)> all_sum;
   std::function<void(const std::string&)> log;  ///< one line for the user (stderr)
+  /// Set when the run is a case of a sweep: the case's name. A component that combines the
+  /// cases (ComponentInfo::after_sweep) may leave that work to after the last case.
+  std::string sweep_case;
 };
 
 class Component {
@@ -99,6 +102,17 @@ class Component {
   std::vector<std::pair<std::string, std::string>> remap_;
 };
 
+/// What ComponentInfo::after_sweep gets: the sweep's folder, its cases, the component's
+/// parameters (of the scenario, without any case's overrides) and a context with the run's
+/// rank hooks (out_dir: the sweep's folder).
+struct SweepOutcome {
+  std::string root;
+  std::vector<std::string> case_names;
+  std::vector<std::string> case_dirs;  ///< root/<case>
+  const Parameters* params = nullptr;
+  const RunContext* context = nullptr;
+};
+
 /// Everything the registry, `describe` and the reference docs know about a component type.
 struct ComponentInfo {
   std::string type;         ///< "ephemeris.hyperbola"
@@ -108,8 +122,8 @@ struct ComponentInfo {
   std::vector<Port> inputs;
   std::vector<Port> outputs;
   bool is_output = false;   ///< a sink: requested by `outputs:`
-  /// Optional: after a sweep, combine the cases' files (root folder, case folders).
-  std::function<void(const std::string&, const std::vector<std::string>&)> after_sweep;
+  /// Optional: after a sweep, combine the cases' files. Runs on every rank of an mpirun job.
+  std::function<void(const SweepOutcome&)> after_sweep;
   std::function<std::unique_ptr<Component>(const Parameters&, const RunContext&)> create;
 };
 

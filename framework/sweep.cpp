@@ -111,6 +111,7 @@ int run_sweep(const std::string& path, const LoadOptions& options, const std::ve
     o.out_dir = root_dir + "/" + cases[c].name;
     auto sc = Scenario::load(path, o);
     if (sweep_options.prepare) sweep_options.prepare(*sc);
+    sc->context.sweep_case = cases[c].name;
     bool skip = !sweep_options.fresh && finished_with(sc->context.shared_dir.empty() ? o.out_dir : sc->context.shared_dir,
                                                       sc->inputs_hash);
     if (skip) {
@@ -155,13 +156,22 @@ int run_sweep(const std::string& path, const LoadOptions& options, const std::ve
   // Component types that combine cases (e.g. the orientations table of a study).
   std::vector<std::string> dirs;
   for (const auto& c : cases) dirs.push_back(root_dir + "/" + c.name);
-  auto probe = Scenario::load(path, options);
+  LoadOptions root_options = options;
+  root_options.out_dir = root_dir;
+  auto probe = Scenario::load(path, root_options);
+  if (sweep_options.prepare) sweep_options.prepare(*probe);
+  SweepOutcome outcome;
+  outcome.root = root_dir;
+  outcome.case_dirs = dirs;
+  for (const auto& c : cases) outcome.case_names.push_back(c.name);
+  outcome.context = &probe->context;
   std::vector<std::string> seen;
   for (const auto& n : probe->nodes) {
     const ComponentInfo* info = Registry::instance().find(n.type);
-    if (!info || !info->after_sweep || std::find(seen.begin(), seen.end(), n.type) != seen.end()) continue;
+    if (!info || !info->after_sweep || !n.component || std::find(seen.begin(), seen.end(), n.type) != seen.end()) continue;
     seen.push_back(n.type);
-    info->after_sweep(root_dir, dirs);
+    outcome.params = &n.component->params();
+    info->after_sweep(outcome);
   }
   if (!options.quiet) std::cout << "wrote " << root_dir << "/cases.csv (" << table.size() << " cases, " << ran << " run)\n";
   return ran;

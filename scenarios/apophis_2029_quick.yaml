@@ -1,18 +1,22 @@
 # Apophis 2029, the whole two-stage pipeline, reduced to finish in under 30 minutes on a
-# 2-core machine: dynamics for the three representative orientations, then for each a handful of
-# small DEM patches, binned and extrapolated to the whole surface.
+# 2-core machine: dynamics for the three representative orientations, then one response table
+# of small DEM patches drawn from the facets of all three, mapped onto each orientation.
 #   scripts/tidesurf run scenarios/apophis_2029_quick.yaml
-# Writes out/apophis_2029_quick/<x|y|z>/ (surface.vtp with expected_resurfacing_pct, bins.csv,
-# bins.png, summary.json, patches/patch_<facet>/...) and out/apophis_2029_quick/orientations.csv
-# + orientations.png. Reductions against the full study (apophis_2029_study.yaml), all stated:
+# Writes out/apophis_2029_quick/response/ (patches.csv, bins.csv, response.json, units/...),
+# <x|y|z>/ (surface.vtp with expected_resurfacing_pct and expected_resurfacing_se_pct,
+# summary.json with 95 % intervals, resurfacing_map.png) and, across the three,
+# orientations.csv/png, surface.vtp (probability of >= 3 % per facet) and
+# resurfacing_probability.png. Reductions against the full study (apophis_2029_study.yaml),
+# all stated:
 #   - window -1.5 h .. +0.5 h around perigee (the seed finds motion mostly in the last half hour
 #     before perigee), 60 s sync;
-#   - 8 patches per orientation instead of 655; 150 spheres in a 1.5 m box instead of 7141 in 8 m;
+#   - one table of 24 patches (the 8 per orientation this scenario ran before the shared table)
+#     instead of 655; 150 spheres in a 1.5 m box instead of 7141 in 8 m;
 #   - tilt and settle 0.05 h each instead of 4 h and 2 h; a softer contact (expected speed
 #     0.002 m/s: k_n 100 times lower, dt 10 times longer). Their effects: docs/accuracy-vs-speed.md.
 scenario:
   name: apophis_2029_quick
-  description: Reduced tidal resurfacing study of Apophis (3 orientations, 8 small patches each).
+  description: Reduced tidal resurfacing study of Apophis (3 orientations, one table of 24 small patches).
 
 time:
   epoch: 2029-04-13T21:46:12.746 TDB   # t = 0 at perigee
@@ -39,14 +43,14 @@ components:
     type: surface.acceleration
   study:
     type: study.resurfacing
-    patches: 8
+    patches: 24
     particles: 150
     box: 1.5 m
     tilt_time: 0.05 h
     settle_time: 0.05 h
     expected_speed: 0.002 m/s
     record_interval: 300 s
-    cache_dir: ../out/bed_cache         # beds shared by the three orientations
+    cache_dir: ../out/bed_cache         # beds shared by every patch
   map:
     type: output.vtk_surface
   facets:

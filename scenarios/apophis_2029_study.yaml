@@ -1,12 +1,19 @@
-# The seed study in full (Kim et al. 2023): 655 DEM patches of the full protocol for each of
-# the 3 representative and 30 random encounter orientations. A cluster job: at the measured
-# cost of a full patch (about a day of one core, docs/performance.md) it is ~2e4 core-days;
-# run it under mpirun (the units spread over the ranks; finished units are never recomputed):
+# The seed study (Kim et al. 2023) in its own design: ONE response table of 655 DEM patches of
+# the full protocol, drawn from the pooled facets of the 3 representative and 30 random
+# encounter orientations (allocated adaptively over the slope / slope-variation bins, with 95 %
+# bootstrap intervals), mapped onto all 33 orientations; across them, per facet, the
+# probability of >= 3 % resurfacing. Cost: a patch of the full protocol is 1.0e8 steps of 7141
+# grains = 7.2e11 particle-steps (docs/performance.md); at the measured 15-16 M particle-steps/s
+# of one thread that is ~13 core-hours a patch (projected from rates: a full-protocol patch at
+# this contact has not been run to the end), so the table is ~8,500 core-hours, 33 times less
+# than one table per orientation. The 33 dynamics cases take minutes each. A cluster job (the patches spread over the ranks; finished ones are never recomputed):
 #   mpirun -np 256 build/release/tidesurf run scenarios/apophis_2029_study.yaml
-# Outputs per orientation in out/apophis_2029_study/<case>/, and orientations.csv/png.
+# Outputs: out/apophis_2029_study/response/ (patches.csv, bins.csv, response.json), per
+# orientation <case>/ (summary.json, surface.vtp, resurfacing_map.png), and orientations.csv/png,
+# surface.vtp and resurfacing_probability.png across them.
 scenario:
   name: apophis_2029_study
-  description: Full tidal resurfacing study of Apophis, 33 orientations x 655 patches.
+  description: Full tidal resurfacing study of Apophis, one table of 655 patches from 33 orientations.
 
 time:
   epoch: 2029-04-13T21:46:12.746 TDB

@@ -12,7 +12,7 @@ set(TIDESURF_TEST_LINKS_ephemeris ephemeris)
 set(TIDESURF_TEST_LINKS_body body)
 set(TIDESURF_TEST_LINKS_gravity body gravity)
 set(TIDESURF_TEST_LINKS_spin spin)
-set(TIDESURF_TEST_LINKS_dem dem surface resurfacing)
+set(TIDESURF_TEST_LINKS_dem dem surface resurfacing output body)  # resurfacing holds the study (figures, surface files)
 set(TIDESURF_TEST_LINKS_surface body gravity surface)
 
 file(GLOB _dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/integration)

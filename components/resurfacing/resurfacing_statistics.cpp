@@ -294,6 +294,31 @@ Json ResurfacingSummary::to_json() const {
   return j;
 }
 
+AcrossOrientations across_orientations(const std::vector<std::vector<double>>& pct, double threshold) {
+  AcrossOrientations a;
+  const std::size_t n = pct.empty() ? 0 : pct.front().size();
+  for (std::size_t o = 0; o < pct.size(); ++o)
+    if (pct[o].size() != n)
+      throw RunError("across_orientations: orientation " + std::to_string(o) + " has " + std::to_string(pct[o].size()) +
+                     " facets, the first has " + std::to_string(n));
+  a.probability_ge_threshold.assign(n, std::nan(""));
+  a.mean_pct.assign(n, std::nan(""));
+  a.orientations_counted.assign(n, 0);
+  for (std::size_t f = 0; f < n; ++f) {
+    double sum = 0, ge = 0;
+    int k = 0;
+    for (const auto& v : pct) {
+      if (std::isnan(v[f])) continue;
+      ++k;
+      sum += v[f];
+      ge += v[f] >= threshold ? 1 : 0;
+    }
+    a.orientations_counted[f] = k;
+    if (k) a.probability_ge_threshold[f] = ge / k, a.mean_pct[f] = sum / k;
+  }
+  return a;
+}
+
 std::string orientations_csv_header() { return "orientation,class,mean_pct,std_pct,frac_ge3\n"; }
 
 std::string orientations_csv_rows(const std::string& orientation, const ResurfacingSummary& s) {

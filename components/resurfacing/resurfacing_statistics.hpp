@@ -129,6 +129,16 @@ ResurfacingSummary extrapolate(const BinTable& table, const std::vector<double>&
                                const std::vector<std::uint8_t>& lofting,
                                const ExtrapolationOptions& opt = {});
 
+/// Per facet over the orientations of a study (facets are the same mesh's in every one).
+struct AcrossOrientations {
+  std::vector<double> probability_ge_threshold;  ///< fraction of orientations at >= threshold; NaN: none counted
+  std::vector<double> mean_pct;                  ///< mean expected resurfacing; NaN: none counted
+  std::vector<int> orientations_counted;         ///< orientations where the facet has a value (not lofting)
+};
+/// `facet_pct[o][f]`: orientation o's expected resurfacing of facet f (NaN: lofting, left out).
+/// Throws RunError when the orientations have different facet counts.
+AcrossOrientations across_orientations(const std::vector<std::vector<double>>& facet_pct, double threshold_pct);
+
 /// The orientations table (one study, many encounter orientations) read by
 /// scripts/plots/plot_orientations.py: header `orientation,class,mean_pct,std_pct,frac_ge3`
 /// and three rows per orientation (classes low, mid, high, in that order):

@@ -1,16 +1,21 @@
-// Issue 6 through the command line, at a tiny size (same code paths as the full study): the
-// threaded run and `mpirun -np 2` give the same bins and summary; a rerun after losing a unit
-// recomputes only that unit and ends with the same results.
+// The study through the command line, at a tiny size (same code paths as the full study): one
+// response table for three orientations, reused by a second scenario and refused by one of
+// other DEM parameters; the threaded run and `mpirun -np 2` agree; a killed study resumes.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <signal.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
 
+#include "components/resurfacing/response_table.hpp"
+#include "components/resurfacing/surface_arrays.hpp"
 #include "framework/json.hpp"
 #include "tests/integration/cli_helpers.hpp"
 
@@ -19,68 +24,157 @@ using ::testing::HasSubstr;
 
 namespace {
 
-std::string tiny_study(const std::string& dir) {
-  return write(dir + "/tiny.yaml",
-               "time: {start: -0.15 h, stop: 0 h, sync: 60 s}\n"
-               "components:\n"
-               "  body:\n    type: body.shape\n    file: " + source("data/shapes/apophis_brozovic2018.obj") + "\n"
-               "  gravity:\n    type: gravity.point_mass\n"   // the cheapest field: this test is about the study
-               "  earth:\n    type: ephemeris.hyperbola\n    perigee_radius: 3 R_earth\n"
-               "  spin:\n    type: spin.cvode\n    orientation: {earth_axis: x}\n"
-               "  surface:\n    type: surface.acceleration\n"
-               "  study:\n    type: study.resurfacing\n    patches: 3\n    particles: 50\n    box: 1.2 m\n"
-               "    tilt_time: 0.003 h\n    settle_time: 0.003 h\n    expected_speed: 0.001 m/s\n"
-               "    record_interval: 120 s\n    cache_dir: " + dir + "/beds\n"
-               "outputs: [study]\n");
+// Tiny DEM patches: 50 grains, minutes of tilt and settle (what the study does, not its physics).
+std::string study_yaml(const std::string& dir, const std::string& extra, bool sweep) {
+  return "time: {start: -0.15 h, stop: 0 h, sync: 60 s}\n"
+         "components:\n"
+         "  body:\n    type: body.shape\n    file: " + source("data/shapes/apophis_brozovic2018.obj") + "\n"
+         "  gravity:\n    type: gravity.point_mass\n"   // the cheapest field: this test is about the study
+         "  earth:\n    type: ephemeris.hyperbola\n    perigee_radius: 3 R_earth\n"
+         "  spin:\n    type: spin.cvode\n    orientation: {earth_axis: x}\n"
+         "  surface:\n    type: surface.acceleration\n"
+         "  study:\n    type: study.resurfacing\n    particles: 50\n    box: 1.2 m\n"
+         "    tilt_time: 0.003 h\n    settle_time: 0.003 h\n    expected_speed: 0.001 m/s\n"
+         "    record_interval: 120 s\n    bootstrap: 200\n    cache_dir: " + dir + "/beds\n" + extra +
+         "  map:\n    type: output.vtk_surface\n"
+         "outputs: [study, map]\n" +
+         (sweep ? "sweep:\n  cases:\n    x: {components.spin.orientation: {earth_axis: x}}\n"
+                  "    y: {components.spin.orientation: {earth_axis: y}}\n"
+                  "    z: {components.spin.orientation: {earth_axis: z}}\n"
+                : "");
 }
 
-bool have_result(const std::string& patches_dir) {
-  if (!std::filesystem::exists(patches_dir)) return false;
-  for (const auto& e : std::filesystem::directory_iterator(patches_dir))
-    if (std::filesystem::exists(e.path() / "result.json")) return true;
+std::string tiny_study(const std::string& dir) {
+  return write(dir + "/tiny.yaml", study_yaml(dir, "    patches: 3\n", false));
+}
+
+bool have_result(const std::string& units_dir) {
+  if (!std::filesystem::exists(units_dir)) return false;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(units_dir))
+    if (e.path().filename() == "result.json") return true;
   return false;
 }
 
 bool have_mpirun() { return std::system("command -v mpirun >/dev/null 2>&1") == 0; }
 
+// patches.csv without its wall-time and orientation columns (two runs of one orientation in
+// folders of other names: the orientation is the folder name).
+std::string without_wall_time(const std::string& path) {
+  std::string out;
+  for (const auto& p : tidesurf::read_patches_csv(path))
+    out += std::to_string(p.facet) + "," + std::to_string(p.resurfaced_pct) + "," + p.unit_key + "\n";
+  return out;
+}
+
 }  // namespace
 
-TEST(Study, ThreadedAndMpiRunsAgreeAndAKilledStudyResumes) {
+TEST(Study, ThreeOrientationsShareOneTableThatASecondScenarioReusesAndOtherDemParametersAreRefused) {
+  const std::string dir = temp_dir("study_table");
+  const std::string scenario = write(dir + "/three.yaml", study_yaml(dir, "    patches: 12\n    unit_threads: 2\n", true));
+  Result r = run("run " + scenario + " --out " + dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("x: global expected resurfaced fraction"));
+  EXPECT_THAT(r.output, HasSubstr("(95 %: "));
+  EXPECT_THAT(r.output, HasSubstr("12 patches, 12 computed in this run"));
+
+  // One table whose patches come from all three orientations.
+  const auto patches = tidesurf::read_patches_csv(dir + "/out/response/patches.csv");
+  ASSERT_EQ(patches.size(), 12u);
+  std::set<std::string> from;
+  for (const auto& p : patches) from.insert(p.orientation);
+  EXPECT_EQ(from, (std::set<std::string>{"x", "y", "z"}));
+  const tidesurf::Json table = tidesurf::read_json_file(dir + "/out/response/response.json");
+  const std::string digest = table.at("dem_digest").get<std::string>();
+  EXPECT_EQ(digest.size(), 16u);
+  EXPECT_EQ(table.at("dem_parameters").at("particles").get<std::string>(), "50");
+  EXPECT_THAT(table.at("engine").get<std::string>(), HasSubstr("git"));
+  EXPECT_THAT(read(dir + "/out/response/bins.csv"), HasSubstr("count,mean_pct,std_pct,se_pct"));
+
+  // The three orientations name the same table and carry the maps with their errors.
+  std::vector<std::vector<double>> pct;
+  for (const char* c : {"x", "y", "z"}) {
+    const tidesurf::Json s = tidesurf::read_json_file(dir + "/out/" + c + "/summary.json");
+    EXPECT_EQ(s.at("response_table").at("dem_digest").get<std::string>(), digest) << c;
+    EXPECT_EQ(s.at("global_expected_resurfacing_pct_95").size(), 2u) << c;
+    EXPECT_TRUE(s.at("binning").contains("facets_zero_filled")) << c;
+    const auto a = tidesurf::read_cell_arrays(dir + "/out/" + c + "/surface.vtp",
+                                              {"expected_resurfacing_pct", "expected_resurfacing_se_pct", "slope_deg"});
+    ASSERT_EQ(a[0].size(), 3996u);
+    pct.push_back(a[0]);
+  }
+  // Per facet across the orientations, against a hand count of the three maps.
+  const auto across = tidesurf::read_cell_arrays(dir + "/out/surface.vtp",
+                                                 {"probability_ge3_pct", "mean_expected_resurfacing_pct", "orientations_counted"});
+  for (std::size_t f = 0; f < 3996; ++f) {
+    int n = 0, ge = 0;
+    double sum = 0;
+    for (const auto& o : pct)
+      if (!std::isnan(o[f])) ++n, sum += o[f], ge += o[f] >= 3.0;
+    ASSERT_EQ(across[2][f], n) << f;
+    if (n == 0) continue;
+    ASSERT_NEAR(across[0][f], 100.0 * ge / n, 1e-9) << f;
+    ASSERT_NEAR(across[1][f], sum / n, 1e-9 * (1 + std::fabs(sum))) << f;
+  }
+  EXPECT_TRUE(std::filesystem::exists(dir + "/out/orientations.csv"));
+
+  // The same scenario again: the finished table is not recomputed.
+  r = run("run " + scenario + " --out " + dir + "/out");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("finished earlier (DEM digest " + digest + "): 12 patches, 0 computed"));
+
+  // Another scenario of the same DEM parameters names the table: 0 patches computed.
+  const std::string reuse = write(dir + "/reuse.yaml",
+                                  study_yaml(dir, "    response_table: " + dir + "/out/response\n", false));
+  r = run("run " + reuse + " --out " + dir + "/reuse");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("12 patches, 0 computed"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/reuse/response"));
+  EXPECT_EQ(tidesurf::read_json_file(dir + "/reuse/summary.json").at("response_table").at("dem_digest"), digest);
+
+  // One of other DEM parameters is refused before any work, naming the parameter.
+  const std::string other = write(dir + "/other.yaml", study_yaml(dir, "    mu_s: 0.9\n    response_table: " + dir +
+                                                                    "/out/response/response.json\n", false));
+  r = run("run " + other + " --out " + dir + "/other");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("mu_s (table 1, scenario 0.90000000000000002)"));
+  EXPECT_THAT(r.output, HasSubstr("response_table"));
+}
+
+TEST(Study, ThreadedAndMpiRunsAgreeAndALostUnitIsRecomputedAlone) {
   std::string dir = temp_dir("study");
   std::string scenario = tiny_study(dir);
   Result r = run("run " + scenario + " --out " + dir + "/threads");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("global expected resurfaced fraction"));
-  for (const char* f : {"bins.csv", "summary.json", "patches.csv"})
+  for (const char* f : {"summary.json", "response/bins.csv", "response/patches.csv", "response/response.json"})
     EXPECT_TRUE(std::filesystem::exists(dir + "/threads/" + f)) << f;
-  EXPECT_THAT(read(dir + "/threads/bins.csv"), HasSubstr("slope_lo_deg,slope_hi_deg,dslope_lo_deg,dslope_hi_deg,count,mean_pct,std_pct"));
-  const std::string bins = read(dir + "/threads/bins.csv");
-  const std::string patches = read(dir + "/threads/patches.csv");
+  const std::string bins = read(dir + "/threads/response/bins.csv");
+  const std::string patches = without_wall_time(dir + "/threads/response/patches.csv");
 
-  // Lose one finished unit (as a kill mid-study would): the rerun computes only that one.
-  auto units = std::filesystem::directory_iterator(dir + "/threads/patches");
+  // Lose the table and one finished unit (as a kill mid-study would): the rerun computes that one.
   std::string victim;
-  for (const auto& e : units)
-    if (e.path().filename().string().rfind("patch_", 0) == 0) victim = e.path().string();
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir + "/threads/response/units"))
+    if (e.path().filename() == "result.json") victim = e.path().string();
   ASSERT_FALSE(victim.empty());
-  std::filesystem::remove(victim + "/result.json");
+  std::filesystem::remove(victim);
+  std::filesystem::remove(dir + "/threads/response/response.json");
   r = run("run " + scenario + " --out " + dir + "/threads");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("3 patches, 2 finished earlier or on other ranks, 1 to run here"));
-  EXPECT_EQ(read(dir + "/threads/bins.csv"), bins);
-  EXPECT_EQ(read(dir + "/threads/patches.csv"), patches);
+  EXPECT_THAT(r.output, HasSubstr("round 0: 3 patches, 2 finished earlier or on other ranks, 1 to run here"));
+  EXPECT_EQ(read(dir + "/threads/response/bins.csv"), bins);
+  EXPECT_EQ(without_wall_time(dir + "/threads/response/patches.csv"), patches);
 
   if (!have_mpirun()) GTEST_SKIP() << "mpirun not installed (scripts/setup installs openmpi-bin)";
   r = run_command("mpirun --allow-run-as-root --oversubscribe -np 2 " + std::string(TIDESURF_BINARY) + " run " +
                   scenario + " --out " + dir + "/mpi");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_EQ(read(dir + "/mpi/bins.csv"), bins);
-  EXPECT_EQ(read(dir + "/mpi/patches.csv"), patches);
-  // The summaries agree but for the bookkeeping of who computed what and the folder name.
+  EXPECT_EQ(read(dir + "/mpi/response/bins.csv"), bins);
+  EXPECT_EQ(without_wall_time(dir + "/mpi/response/patches.csv"), patches);
+  // The summaries agree but for the bookkeeping of who computed what and where.
   auto figures = [](const std::string& path) {
     tidesurf::Json j = tidesurf::read_json_file(path);
-    j.erase("patches_computed_in_this_run");
     j.erase("orientation");
+    j.erase("response_table");
     return j;
   };
   EXPECT_EQ(figures(dir + "/threads/summary.json"), figures(dir + "/mpi/summary.json"));
@@ -98,14 +192,14 @@ TEST(Study, KilledMidwayResumesRecomputingOnlyUnfinishedUnits) {
   int pid = 0;
   std::ifstream(pidfile) >> pid;
   ASSERT_GT(pid, 0);
-  for (int i = 0; i < 12000 && !have_result(out + "/patches"); ++i) usleep(10000);
+  for (int i = 0; i < 12000 && !have_result(out + "/response/units"); ++i) usleep(10000);
   ::kill(pid, SIGKILL);
   std::system(("while kill -0 " + std::to_string(pid) + " 2>/dev/null; do sleep 0.05; done").c_str());
-  ASSERT_TRUE(have_result(out + "/patches")) << "no unit finished before the time limit";
-  if (std::filesystem::exists(out + "/bins.csv")) GTEST_SKIP() << "the study finished before the kill landed";
+  ASSERT_TRUE(have_result(out + "/response/units")) << "no unit finished before the time limit";
+  if (std::filesystem::exists(out + "/response/response.json")) GTEST_SKIP() << "the study finished before the kill landed";
   r = run("run " + scenario + " --out " + out + " --set components.study.unit_threads=1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, ::testing::ContainsRegex("3 patches, [12] finished earlier or on other ranks, [12] to run here"));
-  EXPECT_EQ(read(out + "/bins.csv"), read(dir + "/whole/bins.csv"));
-  EXPECT_EQ(read(out + "/patches.csv"), read(dir + "/whole/patches.csv"));
+  EXPECT_THAT(r.output, ::testing::ContainsRegex("round 0: 3 patches, [12] finished earlier or on other ranks, [12] to run here"));
+  EXPECT_EQ(read(out + "/response/bins.csv"), read(dir + "/whole/response/bins.csv"));
+  EXPECT_EQ(without_wall_time(out + "/response/patches.csv"), without_wall_time(dir + "/whole/response/patches.csv"));
 }

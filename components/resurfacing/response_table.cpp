@@ -1,0 +1,183 @@
+#include "components/resurfacing/response_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "components/dem/patch_parameters.hpp"
+#include "framework/digest.hpp"
+#include "framework/errors.hpp"
+
+namespace tidesurf {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string num(double v) {
+  if (std::isnan(v)) return "nan";
+  char b[40];
+  std::snprintf(b, sizeof b, "%.10g", v);
+  return b;
+}
+
+const char* kPatchesHeader =
+    "orientation,facet,initial_slope_deg,slope_variation_deg,a0_mps2,moved_count,resurfaced_pct,"
+    "first_motion_s,most_moving_s,wall_s,unit_key";
+
+// Parameters that steer how a table is computed, not what it holds.
+bool operational(const std::string& key) {
+  return key == "cache_dir" || key == "threads" || key == "checkpoint_minutes" || key == "snapshot_interval";
+}
+
+}  // namespace
+
+std::string patches_csv(const std::vector<ResponsePatch>& patches) {
+  std::string s = std::string(kPatchesHeader) + "\n";
+  for (const auto& p : patches)
+    s += p.orientation + "," + std::to_string(p.facet) + "," + num(p.initial_slope_deg) + "," +
+         num(p.slope_variation_deg) + "," + num(p.a0_mps2) + "," + std::to_string(p.moved) + "," +
+         num(p.resurfaced_pct) + "," + num(p.first_motion_s) + "," + num(p.most_moving_s) + "," + num(p.wall_s) +
+         "," + p.unit_key + "\n";
+  return s;
+}
+
+std::vector<ResponsePatch> read_patches_csv(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw RunError("cannot read " + path + " (a response table's patches.csv)");
+  std::string line;
+  if (!std::getline(f, line) || line != kPatchesHeader)
+    throw RunError(path + ":1: header is not '" + std::string(kPatchesHeader) + "'");
+  std::vector<ResponsePatch> out;
+  for (int n = 2; std::getline(f, line); ++n) {
+    if (line.empty()) continue;
+    std::vector<std::string> c;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) c.push_back(cell);
+    if (c.size() != 11)
+      throw RunError(path + ":" + std::to_string(n) + ": " + std::to_string(c.size()) + " columns, expected 11");
+    auto number = [&](int k) {
+      char* end = nullptr;
+      const double v = std::strtod(c[k].c_str(), &end);
+      if (c[k].empty() || *end != '\0')
+        throw RunError(path + ":" + std::to_string(n) + ": column " + std::to_string(k + 1) + " ('" + c[k] +
+                       "') is not a number");
+      return v;
+    };
+    ResponsePatch p;
+    p.orientation = c[0];
+    p.facet = static_cast<std::size_t>(number(1));
+    p.initial_slope_deg = number(2);
+    p.slope_variation_deg = number(3);
+    p.a0_mps2 = number(4);
+    p.moved = static_cast<long>(number(5));
+    p.resurfaced_pct = number(6);
+    p.first_motion_s = number(7);
+    p.most_moving_s = number(8);
+    p.wall_s = number(9);
+    p.unit_key = c[10];
+    out.push_back(p);
+  }
+  return out;
+}
+
+std::vector<std::pair<std::string, std::string>> dem_parameters(const Parameters& params) {
+  ParameterSet declared;
+  declare_patch_parameters(declared);
+  std::vector<std::pair<std::string, std::string>> out;
+  char b[40];
+  for (const ParamSpec& s : declared.specs()) {
+    if (operational(s.key)) continue;
+    std::string v;
+    switch (s.type) {
+      case ParamType::Real: std::snprintf(b, sizeof b, "%.17g", params.real(s.key)), v = b; break;
+      case ParamType::Integer: v = std::to_string(params.integer(s.key)); break;
+      case ParamType::Boolean: v = params.boolean(s.key) ? "true" : "false"; break;
+      case ParamType::String:
+      case ParamType::Choice: v = params.string(s.key); break;
+      default: continue;  // no other kind is a DEM parameter
+    }
+    out.emplace_back(s.key, v);
+  }
+  return out;
+}
+
+std::string dem_digest(const std::vector<std::pair<std::string, std::string>>& dem) {
+  Digest d;
+  for (const auto& [k, v] : dem) d.add(k + "=" + v + ";");
+  return d.hex();
+}
+
+std::vector<std::string> differing_parameters(const Json& table_dem,
+                                              const std::vector<std::pair<std::string, std::string>>& dem) {
+  std::vector<std::string> out;
+  std::vector<std::string> seen;
+  for (const auto& [k, v] : dem) {
+    seen.push_back(k);
+    const std::string t = table_dem.is_object() && table_dem.contains(k) && table_dem[k].is_string()
+                              ? table_dem[k].get<std::string>()
+                              : std::string("(absent)");
+    if (t != v) out.push_back(k + " (table " + t + ", scenario " + v + ")");
+  }
+  if (table_dem.is_object())
+    for (auto it = table_dem.begin(); it != table_dem.end(); ++it)
+      if (std::find(seen.begin(), seen.end(), it.key()) == seen.end())
+        out.push_back(it.key() + " (table " + (it->is_string() ? it->get<std::string>() : it->dump()) +
+                      ", scenario (absent))");
+  return out;
+}
+
+bool response_table_exists(const std::string& dir) { return fs::exists(dir + "/response.json"); }
+
+ResponseTable load_response_table(const std::string& where, const std::vector<std::pair<std::string, std::string>>& dem) {
+  const bool is_json = fs::path(where).extension() == ".json";
+  ResponseTable t;
+  t.dir = is_json ? fs::path(where).parent_path().string() : where;
+  if (t.dir.empty()) t.dir = ".";
+  const std::string json = t.dir + "/response.json";
+  if (!fs::exists(json))
+    throw RunError("response table " + where + ": no response.json there (a table folder holds patches.csv, "
+                   "bins.csv and response.json)");
+  t.provenance = read_json_file(json);
+  t.digest = t.provenance.value("dem_digest", std::string());
+  const std::string want = dem_digest(dem);
+  if (t.digest != want) {
+    std::string list;
+    for (const auto& d : differing_parameters(t.provenance.value("dem_parameters_si", Json::object()), dem))
+      list += (list.empty() ? "" : "; ") + d;
+    throw RunError("response table " + json + " has DEM digest " + t.digest + " but this scenario's DEM parameters "
+                   "give " + want + ": it was computed for other DEM parameters (" +
+                   (list.empty() ? std::string("none differ by name: another digest rule") : list) +
+                   "). Use the scenario's parameters, name another table, or compute a new one in another folder");
+  }
+  t.patches = read_patches_csv(t.dir + "/patches.csv");
+  // The table's own grid (response.json), so that a later default cannot rebin it silently.
+  BinEdges edges = BinEdges::study();
+  const Json& p = t.provenance.value("protocol", Json::object());
+  if (p.contains("slope_edges_deg") && p.contains("variation_edges_deg")) {
+    edges.slope_deg = p["slope_edges_deg"].get<std::vector<double>>();
+    edges.dslope_deg = p["variation_edges_deg"].get<std::vector<double>>();
+  }
+  t.bins = bin_response(t.patches, edges);
+  return t;
+}
+
+BinTable bin_response(const std::vector<ResponsePatch>& patches, const BinEdges& edges) {
+  std::vector<PatchResult> r;
+  r.reserve(patches.size());
+  // Patches beyond the grid are clamped into its edge bins, as facets are (one rule for both).
+  for (const auto& p : patches)
+    r.push_back({std::clamp(p.initial_slope_deg, edges.slope_deg.front(), edges.slope_deg.back()),
+                 std::clamp(p.slope_variation_deg, edges.dslope_deg.front(), edges.dslope_deg.back()),
+                 p.resurfaced_pct});
+  BinTable t = bin_patch_results(r, edges);
+  for (const auto& p : patches)
+    t.clamped += bin_index(edges.slope_deg, p.initial_slope_deg) < 0 ||
+                 bin_index(edges.dslope_deg, p.slope_variation_deg) < 0;
+  return t;
+}
+
+}  // namespace tidesurf

@@ -1,0 +1,72 @@
+// The response table: the DEM's answer to a slope history, sampled once over the plane of
+// (initial slope, slope variation) from the pooled facets of every orientation of a study, and
+// shared by all of them (the seed maps every orientation "onto the statistically averaged plot":
+// the DEM response to a history does not depend on which orientation it came from).
+//
+// On disk, DIR/response/: patches.csv (one row per patch), bins.csv (per bin: count, mean,
+// std, standard error) and response.json (provenance: the DEM parameters and their digest, the
+// protocol, engine revision, date, command line). A table is addressed by its DEM digest: a
+// digest of the DEM parameters' values in SI (every parameter of declare_patch_parameters but
+// the operational ones, which do not change a result: cache_dir, threads, checkpoint_minutes,
+// snapshot_interval). A table of another digest is refused, naming the parameters that differ.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "components/resurfacing/resurfacing_statistics.hpp"
+#include "framework/json.hpp"
+#include "framework/parameters.hpp"
+
+namespace tidesurf {
+
+/// One row of patches.csv.
+struct ResponsePatch {
+  std::string orientation;        ///< case name the facet's history came from
+  std::size_t facet = 0;
+  double initial_slope_deg = 0;
+  double slope_variation_deg = 0; ///< the facet's maximum signed slope change
+  double a0_mps2 = 0;             ///< |a| at the window start
+  long moved = 0;                 ///< grains of the top layer moved significantly
+  double resurfaced_pct = 0;
+  double first_motion_s = 0;      ///< first record with a grain moved (NaN: none moved)
+  double most_moving_s = 0;       ///< record of the largest increase of the moved count (NaN: none)
+  double wall_s = 0;
+  std::string unit_key;
+};
+
+std::string patches_csv(const std::vector<ResponsePatch>& patches);
+/// Reads patches.csv; throws RunError naming file, line and column of anything unreadable.
+std::vector<ResponsePatch> read_patches_csv(const std::string& path);
+
+/// The DEM parameters of a table, in declaration order: key -> value in SI as text ("%.17g"
+/// for numbers, the text for choices and strings). `Parameters` must hold
+/// declare_patch_parameters' keys.
+std::vector<std::pair<std::string, std::string>> dem_parameters(const Parameters& params);
+/// Digest (16 hex digits) of dem_parameters.
+std::string dem_digest(const std::vector<std::pair<std::string, std::string>>& dem);
+/// Keys whose values differ between a table's parameters and the scenario's (a key present on
+/// one side only counts as differing), each as "key (table X, scenario Y)".
+std::vector<std::string> differing_parameters(const Json& table_dem, const std::vector<std::pair<std::string, std::string>>& dem);
+
+struct ResponseTable {
+  std::string dir;                ///< the folder holding patches.csv, bins.csv, response.json
+  std::string digest;
+  std::vector<ResponsePatch> patches;
+  BinTable bins;
+  Json provenance;                ///< response.json
+};
+
+/// Load a finished table from its folder or its response.json, binned on the grid its
+/// response.json names. Throws RunError when it is not there, incomplete, or its digest is not
+/// that of `dem` (the message names the differing parameters).
+ResponseTable load_response_table(const std::string& dir_or_json, const std::vector<std::pair<std::string, std::string>>& dem);
+/// True if dir/response.json exists (a finished table, whatever its digest).
+bool response_table_exists(const std::string& dir);
+
+/// Bin results of the patches (slope, variation, resurfaced %).
+BinTable bin_response(const std::vector<ResponsePatch>& patches, const BinEdges& edges);
+
+}  // namespace tidesurf

@@ -1,0 +1,607 @@
+#include "components/resurfacing/resurfacing_study_component.hpp"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <set>
+
+#include "components/dem/patch_parameters.hpp"
+#include "components/dem/patch_unit.hpp"
+#include "components/output/plot_script.hpp"
+#include "components/output/vtk_surface_writer.hpp"
+#include "components/resurfacing/adaptive_sampling.hpp"
+#include "components/resurfacing/response_table.hpp"
+#include "components/resurfacing/surface_arrays.hpp"
+#include "framework/json.hpp"
+#include "framework/registry.hpp"
+#include "framework/runner.hpp"
+#include "framework/work_units.hpp"
+
+namespace tidesurf {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDeg = 180.0 / constants::pi;
+const char* kFacetsFile = "study_facets.vtp";
+const char* kTapeFile = "study_tape.bin";
+const std::vector<std::string> kFacetArrays = {"area_m2", "initial_slope_deg", "max_slope_change_deg", "a0_mps2",
+                                               "lofting", "cx_m", "cy_m", "cz_m"};
+
+// Draw a figure with one of scripts/plots/*.py; a missing plotting stack is a note, not a failure.
+std::string plot(const std::string& script, const std::vector<std::string>& args) {
+  const std::string why = run_plot_script(plots_dir() + "/" + script, args);
+  return why.empty() ? "" : "figure skipped: " + why;
+}
+
+std::string utc_now() {
+  std::time_t t = std::time(nullptr);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
+  return buf;
+}
+
+// The command line of this process (Linux: /proc/self/cmdline), for the table's provenance.
+std::string command_line() {
+  std::ifstream f("/proc/self/cmdline", std::ios::binary);
+  std::string s((std::istreambuf_iterator<char>(f)), {});
+  for (char& c : s)
+    if (c == '\0') c = ' ';
+  while (!s.empty() && s.back() == ' ') s.pop_back();
+  return s;
+}
+
+Json number_or_null(double v) { return std::isfinite(v) ? Json(v) : Json(nullptr); }
+
+/// One orientation of the study: its name and the folder its case wrote.
+struct StudyCase {
+  std::string name, dir;
+};
+
+/// A case's facets as collected (study_facets.vtp).
+struct CaseFacets {
+  std::vector<double> area, slope, change, a0, cx, cy, cz;
+  std::vector<std::uint8_t> lofting;
+};
+
+CaseFacets read_case_facets(const StudyCase& c) {
+  const auto a = read_cell_arrays(c.dir + "/" + kFacetsFile, kFacetArrays);
+  CaseFacets f;
+  f.area = a[0], f.slope = a[1], f.change = a[2], f.a0 = a[3];
+  for (double v : a[4]) f.lofting.push_back(v != 0 ? 1 : 0);
+  f.cx = a[5], f.cy = a[6], f.cz = a[7];
+  return f;
+}
+
+struct StudySettings {
+  std::size_t budget = 0;
+  double pilot_fraction = 0.3;
+  std::uint64_t seed = 1;
+  double friction_angle_deg = 35;
+  int threads = 1;
+  std::size_t replicates = 2000;
+  double threshold_pct = 3.0;
+};
+
+StudySettings settings_of(const Parameters& p) {
+  StudySettings s;
+  s.budget = static_cast<std::size_t>(p.integer("patches"));
+  s.pilot_fraction = p.real("pilot_fraction");
+  s.seed = static_cast<std::uint64_t>(p.integer("selection_seed"));
+  s.friction_angle_deg = p.real("friction_angle") * kDeg;
+  s.threads = static_cast<int>(p.integer("unit_threads"));
+  if (s.threads <= 0) s.threads = std::max(1, omp_get_max_threads());
+  s.replicates = static_cast<std::size_t>(p.integer("bootstrap"));
+  return s;
+}
+
+/// The response table and how it came to be in this run.
+struct TableRun {
+  ResponseTable table;
+  std::size_t computed = 0;  ///< patches computed in this run (0: found or named)
+  std::string origin;        ///< "computed", "found", "named"
+};
+
+/// A unit of the table: pool facet of some case.
+struct PoolEntry {
+  std::size_t case_index = 0, facet = 0;
+  double a0 = 0;
+};
+
+/// Tilted-bed group of a patch when patches share tilted beds (tilt_reuse > 0): the rounding
+/// of dem::run_patch's tilted-bed key (slope to the reuse step, |a0| to 1 % bins), so the first
+/// unit of a group builds the bed and the others find it (they run after it).
+std::pair<long, long> tilt_group(const dem::PatchProtocol& P, const Vec3& a0) {
+  const double slope = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * kDeg;
+  return {std::lround(slope / P.tilt_reuse_deg), std::lround(std::log(a0.norm()) / 0.01)};
+}
+
+Json dem_json(const std::vector<std::pair<std::string, std::string>>& dem) {
+  Json j = Json::object();
+  for (const auto& [k, v] : dem) j[k] = v;
+  return j;
+}
+
+TableRun response_stage(const std::string& root, const std::vector<StudyCase>& cases, const Parameters& params,
+                        const RunContext& ctx, const std::function<void(const std::string&)>& log) {
+  const auto dem = dem_parameters(params);
+  TableRun run;
+  if (params.has("response_table")) {
+    run.table = load_response_table(params.string("response_table"), dem);
+    run.origin = "named";
+    log("response table " + run.table.dir + " (named by the scenario, DEM digest " + run.table.digest + "): " +
+        std::to_string(run.table.patches.size()) + " patches, 0 computed");
+    return run;
+  }
+  const std::string dir = root + "/response";
+  if (response_table_exists(dir)) {
+    run.table = load_response_table(dir, dem);
+    run.origin = "found";
+    log("response table " + dir + " finished earlier (DEM digest " + run.table.digest + "): " +
+        std::to_string(run.table.patches.size()) + " patches, 0 computed");
+    return run;
+  }
+  const StudySettings set = settings_of(params);
+  // The pool: every facet of every orientation that can be simulated.
+  std::vector<PoolFacet> pool;
+  std::vector<PoolEntry> where;
+  std::size_t lofting = 0, above_cap = 0;
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    const CaseFacets f = read_case_facets(cases[c]);
+    for (std::size_t i = 0; i < f.area.size(); ++i) {
+      if (f.lofting[i] || !std::isfinite(f.slope[i]) || !std::isfinite(f.change[i])) {
+        ++lofting;
+        continue;
+      }
+      if (!(f.slope[i] < set.friction_angle_deg)) {
+        ++above_cap;
+        continue;
+      }
+      pool.push_back({f.slope[i], f.change[i], f.area[i]});
+      where.push_back({c, i, f.a0[i]});
+    }
+  }
+  if (pool.empty())
+    throw RunError("study: no facet of the " + std::to_string(cases.size()) + " orientations can be simulated (" +
+                   std::to_string(lofting) + " lofting, " + std::to_string(above_cap) +
+                   " at or above the friction angle)");
+  SamplingOptions so;
+  so.budget = set.budget;
+  so.pilot_fraction = set.pilot_fraction;
+  so.seed = set.seed;
+  PatchSampler sampler(pool, so);
+
+  fs::create_directories(dir + "/units");
+  dem::PatchProtocol protocol = patch_protocol_from(params, dir);
+  protocol.threads = 1;  // units are the parallel grain here; results do not depend on it
+  auto spec_of = [&](std::size_t k) {
+    const PoolEntry& e = where[k];
+    PatchUnitSpec spec;
+    spec.protocol = protocol;
+    spec.facet = e.facet;
+    spec.out_dir = dir + "/units/" + cases[e.case_index].name;
+    spec.snapshot_interval = params.real("snapshot_interval");
+    spec.top_layer_factor = params.real("top_layer");
+    spec.initial_slope_deg = pool[k].initial_slope_deg;
+    spec.max_slope_change_deg = pool[k].slope_variation_deg;
+    return spec;
+  };
+
+  std::vector<ResponsePatch> patches;
+  std::vector<double> round0_results;
+  std::vector<std::size_t> rounds;
+  const double wall0 = omp_get_wtime();
+  for (int r = 0; r < 2; ++r) {
+    const std::vector<std::size_t> units = sampler.round(r, round0_results);
+    rounds.push_back(units.size());
+    if (units.empty()) continue;
+    // The drives of this round's units only: a whole tape per orientation would not fit 33 times.
+    std::map<std::size_t, FacetHistory> history;
+    for (std::size_t c = 0; c < cases.size(); ++c) {
+      bool needed = false;
+      for (std::size_t k : units) needed = needed || where[k].case_index == c;
+      if (!needed) continue;
+      const Tape tape = Tape::read(cases[c].dir + "/" + kTapeFile);
+      for (std::size_t k : units)
+        if (where[k].case_index == c) history[k] = tape.facet_history(where[k].facet);
+    }
+    std::vector<std::string> keys(units.size());
+    for (std::size_t u = 0; u < units.size(); ++u) keys[u] = unit_key(spec_of(units[u]), history.at(units[u]));
+    auto finished = [&](std::size_t u) {
+      PatchUnitResult done;
+      const PatchUnitSpec spec = spec_of(units[u]);
+      return read_patch_result(spec.out_dir, spec.facet, keys[u], &done);
+    };
+    // With shared tilted beds, the first unit of each group runs before the others of it.
+    std::vector<std::vector<std::size_t>> batches(1);
+    if (protocol.tilt_reuse_deg > 0) {
+      std::set<std::pair<long, long>> seen;
+      batches.assign(2, {});
+      for (std::size_t u = 0; u < units.size(); ++u)
+        batches[seen.insert(tilt_group(protocol, history.at(units[u]).a.front())).second ? 0 : 1].push_back(u);
+    } else {
+      for (std::size_t u = 0; u < units.size(); ++u) batches[0].push_back(u);
+    }
+    for (std::size_t b = 0; b < batches.size(); ++b) {
+      const auto& batch = batches[b];
+      WorkUnitsOptions wo;
+      wo.label = "study";
+      wo.threads = set.threads;
+      wo.rank = ctx.rank, wo.ranks = ctx.ranks;
+      wo.barrier = ctx.barrier;
+      wo.quiet = ctx.quiet;
+      wo.before_first = [&](const std::function<void(const std::string&)>& progress) {
+        dem::ensure_bed(protocol, dir + "/units", nullptr, log, progress);
+      };
+      const std::size_t todo = units_to_run(batch.size(), ctx.rank, ctx.ranks, [&](std::size_t i) { return finished(batch[i]); }).size();
+      log("response table, round " + std::to_string(r) + (batches.size() > 1 ? (b ? " (sharing tilted beds)" : " (building tilted beds)") : "") +
+          ": " + std::to_string(batch.size()) + " patches, " + std::to_string(batch.size() - todo) +
+          " finished earlier or on other ranks, " + std::to_string(todo) + " to run here on " +
+          std::to_string(std::max(1, std::min<int>(set.threads, static_cast<int>(std::max<std::size_t>(todo, 1))))) + " threads");
+      const WorkUnitsReport rep = run_work_units(
+          batch.size(), [&](std::size_t i) { return finished(batch[i]); },
+          [&](std::size_t i) { run_patch_unit(spec_of(units[batch[i]]), history.at(units[batch[i]])); },
+          [&](std::size_t i) {
+            const PoolEntry& e = where[units[batch[i]]];
+            return "patch " + cases[e.case_index].name + "/" + std::to_string(e.facet);
+          },
+          wo);
+      run.computed += rep.ran;
+      if (!rep.errors.empty())
+        throw RunError("study: " + std::to_string(rep.errors.size()) + " of " + std::to_string(batch.size()) +
+                       " patches failed (rerun to retry them; finished ones are kept). First: " + rep.errors.front());
+    }
+    // Every rank reads every result (all wrote to the shared folder).
+    for (std::size_t u = 0; u < units.size(); ++u) {
+      const PatchUnitSpec spec = spec_of(units[u]);
+      PatchUnitResult res;
+      if (!read_patch_result(spec.out_dir, spec.facet, keys[u], &res))
+        throw RunError("study: patch " + spec.out_dir + "/patch_" + std::to_string(spec.facet) +
+                       " has no result (did a rank fail?); rerun to finish it");
+      const PoolEntry& e = where[units[u]];
+      patches.push_back({cases[e.case_index].name, e.facet, spec.initial_slope_deg, spec.max_slope_change_deg, e.a0,
+                         res.moved, res.resurfaced_pct, res.first_motion_s, res.most_moving_s, res.wall_s, keys[u]});
+      if (r == 0) round0_results.push_back(res.resurfaced_pct);
+    }
+  }
+  run.origin = "computed";
+  run.table.dir = dir;
+  run.table.digest = dem_digest(dem);
+  run.table.patches = patches;
+  run.table.bins = bin_response(patches, BinEdges::study());
+  Json& j = run.table.provenance = Json::object();
+  j["dem_digest"] = run.table.digest;
+  j["dem_parameters"] = Json::object();
+  for (const auto& [k, v] : params.resolved())
+    for (const auto& d : dem)
+      if (d.first == k) j["dem_parameters"][k] = v;
+  j["dem_parameters_si"] = dem_json(dem);
+  Json& p = j["protocol"];
+  p["patches"] = patches.size();
+  p["budget"] = set.budget;
+  p["rounds"] = Json(rounds);
+  p["pilot_fraction"] = set.pilot_fraction;
+  p["selection_seed"] = set.seed;
+  p["friction_angle_deg"] = set.friction_angle_deg;
+  p["allocation"] = "pilot (at least two per bin), then greedy Neyman n_b ~ W_b S_b (adaptive_sampling.hpp)";
+  p["slope_edges_deg"] = Json(run.table.bins.edges.slope_deg);
+  p["variation_edges_deg"] = Json(run.table.bins.edges.dslope_deg);
+  p["pool_facets"] = pool.size();
+  p["pool_lofting"] = lofting;
+  p["pool_at_or_above_friction_angle"] = above_cap;
+  p["patches_clamped_into_edge_bins"] = run.table.bins.clamped;
+  Json names = Json::array();
+  for (const auto& c : cases) names.push_back(c.name);
+  p["orientations"] = names;
+  j["engine"] = version_string();
+  j["date_utc"] = utc_now();
+  j["command_line"] = command_line();
+  j["wall_time_s"] = omp_get_wtime() - wall0;
+  if (ctx.rank == 0) {
+    write_file_atomic(dir + "/patches.csv", patches_csv(patches));
+    write_bins_csv(dir + "/bins.csv", run.table.bins);
+    const std::string note = plot("plot_bins.py", {dir + "/bins.csv", dir + "/bins.png"});
+    if (!note.empty()) log(note);
+    write_file_atomic(dir + "/response.json", json_text(j));  // last: its presence means finished
+  }
+  if (ctx.barrier) ctx.barrier();
+  log("response table " + dir + " (DEM digest " + run.table.digest + "): " + std::to_string(patches.size()) +
+      " patches, " + std::to_string(run.computed) + " computed in this run");
+  return run;
+}
+
+/// One orientation mapped onto the table.
+struct OrientationMap {
+  ResurfacingSummary summary;
+  std::vector<Interval> intervals;  ///< global, then the classes low, mid, high
+  std::vector<std::string> lines;   ///< console summary
+};
+
+OrientationMap map_orientation(const TableRun& run, const StudyCase& c, const StudySettings& set, const RunContext& ctx,
+                               bool write_surface) {
+  const CaseFacets f = read_case_facets(c);
+  OrientationMap m;
+  const BinTable& bins = run.table.bins;
+  m.summary = extrapolate(bins, f.slope, f.change, f.area, f.lofting);
+  std::vector<PatchResult> results;
+  for (const auto& p : run.table.patches) results.push_back({p.initial_slope_deg, p.slope_variation_deg, p.resurfaced_pct});
+  std::vector<std::vector<double>> weights{bin_weights(m.summary, f.area, -1)};
+  for (int k = 0; k < 3; ++k) weights.push_back(bin_weights(m.summary, f.area, k));
+  m.intervals = bootstrap_weighted_means(bins, samples_by_bin(bins, results), weights, set.replicates, set.seed);
+  char buf[400];
+  std::snprintf(buf, sizeof buf, "%s: global expected resurfaced fraction %s (%zu patches in the table, %zu computed now)",
+                c.name.c_str(), format_interval(m.intervals[0]).c_str(), run.table.patches.size(), run.computed);
+  m.lines.push_back(buf);
+  for (int k = 0; k < 3; ++k) {
+    const auto& cs = m.summary.classes[k];
+    std::snprintf(buf, sizeof buf, "%s:   %-4s slopes: mean %s, std %.3g %%, %.1f %% of facets at >= 3 %%", c.name.c_str(),
+                  slope_class_name(k), format_interval(m.intervals[k + 1]).c_str(), cs.std_pct, 100 * cs.frac_ge_threshold);
+    m.lines.push_back(buf);
+  }
+  if (ctx.rank != 0) return m;
+  Json s = m.summary.to_json();
+  s["orientation"] = c.name;
+  s["global_expected_resurfacing_pct_95"] = Json::array({number_or_null(m.intervals[0].lo), number_or_null(m.intervals[0].hi)});
+  for (int k = 0; k < 3; ++k)
+    s["classes"][slope_class_name(k)]["mean_pct_95"] =
+        Json::array({number_or_null(m.intervals[k + 1].lo), number_or_null(m.intervals[k + 1].hi)});
+  s["interval"] = "95 %, stratified bootstrap over the table's patches (" + std::to_string(set.replicates) +
+                  " replicates, Rao-Wu rescaled; adaptive_sampling.hpp)";
+  Json& t = s["response_table"];
+  t["dem_digest"] = run.table.digest;
+  t["folder"] = fs::absolute(run.table.dir).lexically_normal().string();
+  t["origin"] = run.origin;
+  t["patches"] = run.table.patches.size();
+  t["patches_computed_in_this_run"] = run.computed;
+  Json& b = s["binning"];
+  b["rule"] = "facets and patches beyond the grid are clamped into its edge bins; an empty bin takes the nearest "
+              "non-empty bin of its slope row (the mean of both when equally near), else 0";
+  b["slope_edges_deg"] = Json(bins.edges.slope_deg);
+  b["variation_edges_deg"] = Json(bins.edges.dslope_deg);
+  b["patches_clamped"] = bins.clamped;
+  b["facets_clamped"] = m.summary.clamped;
+  b["facets_from_neighbour_bin"] = m.summary.from_neighbour;
+  b["facets_zero_filled"] = m.summary.zero_filled;
+  write_file_atomic(c.dir + "/summary.json", json_text(s));
+  std::vector<double> cls(m.summary.facet_class.begin(), m.summary.facet_class.end());
+  if (write_surface) {
+    const std::string surface = c.dir + "/surface.vtp";
+    write_with_cell_arrays(fs::exists(surface) ? surface : c.dir + "/" + kFacetsFile, surface,
+                           {{"expected_resurfacing_pct", m.summary.facet_pct},
+                            {"expected_resurfacing_se_pct", m.summary.facet_se_pct},
+                            {"slope_class", cls}});
+  }
+  std::string map = "facet,cx_m,cy_m,cz_m,area_m2,initial_slope_deg,expected_resurfacing_pct,expected_resurfacing_se_pct\n";
+  for (std::size_t i = 0; i < f.area.size(); ++i) {
+    char row[240];
+    std::snprintf(row, sizeof row, "%zu,%.6f,%.6f,%.6f,%.6f,%.6f,%.6g,%.6g\n", i, f.cx[i], f.cy[i], f.cz[i], f.area[i],
+                  f.slope[i], m.summary.facet_pct[i], m.summary.facet_se_pct[i]);
+    map += row;
+  }
+  write_file_atomic(c.dir + "/resurfacing_map.csv", map);
+  const std::string note = plot("plot_resurfacing_map.py",
+                                {c.dir + "/resurfacing_map.csv", c.dir + "/resurfacing_map.png", "--title",
+                                 "Expected resurfacing, " + c.name + ": global " + format_interval(m.intervals[0])});
+  if (!note.empty() && ctx.log) ctx.log(note);
+  return m;
+}
+
+/// Across the orientations: orientations.csv/png, and per facet the probability of >= 3 % and
+/// the mean expected resurfacing (DIR/surface.vtp, DIR/resurfacing_probability.csv/png).
+void across_stage(const std::string& root, const std::vector<StudyCase>& cases, const std::vector<OrientationMap>& maps,
+                  const StudySettings& set, const RunContext& ctx) {
+  if (ctx.rank != 0) return;
+  std::string rows = orientations_csv_header();
+  std::vector<std::vector<double>> pct;
+  for (std::size_t c = 0; c < cases.size(); ++c) {
+    rows += orientations_csv_rows(cases[c].name, maps[c].summary);
+    pct.push_back(maps[c].summary.facet_pct);
+  }
+  write_file_atomic(root + "/orientations.csv", rows);
+  std::vector<std::string> notes{plot("plot_orientations.py", {root + "/orientations.csv", root + "/orientations.png"})};
+  const AcrossOrientations a = across_orientations(pct, set.threshold_pct);
+  std::vector<double> counted(a.orientations_counted.begin(), a.orientations_counted.end());
+  std::vector<double> prob_pct(a.probability_ge_threshold.size());
+  for (std::size_t i = 0; i < prob_pct.size(); ++i) prob_pct[i] = 100 * a.probability_ge_threshold[i];
+  write_with_cell_arrays(cases.front().dir + "/" + kFacetsFile, root + "/surface.vtp",
+                         {{"probability_ge3_pct", prob_pct},
+                          {"mean_expected_resurfacing_pct", a.mean_pct},
+                          {"orientations_counted", counted}});
+  const CaseFacets f = read_case_facets(cases.front());
+  std::string csv = "facet,cx_m,cy_m,cz_m,area_m2,probability_ge3_pct,mean_expected_resurfacing_pct,orientations_counted\n";
+  for (std::size_t i = 0; i < f.area.size(); ++i) {
+    char row[240];
+    std::snprintf(row, sizeof row, "%zu,%.6f,%.6f,%.6f,%.6f,%.6g,%.6g,%d\n", i, f.cx[i], f.cy[i], f.cz[i], f.area[i],
+                  prob_pct[i], a.mean_pct[i], a.orientations_counted[i]);
+    csv += row;
+  }
+  write_file_atomic(root + "/resurfacing_probability.csv", csv);
+  notes.push_back(plot("plot_resurfacing_map.py",
+                       {root + "/resurfacing_probability.csv", root + "/resurfacing_probability.png", "--column",
+                        "probability_ge3_pct", "--title",
+                        "Probability over " + std::to_string(cases.size()) + " orientations of >= 3 % resurfacing (%)"}));
+  for (const auto& n : notes)
+    if (!n.empty() && ctx.log) ctx.log(n);
+}
+
+}  // namespace
+
+ComponentInfo ResurfacingStudy::info() {
+  ComponentInfo i;
+  i.type = "study.resurfacing";
+  i.summary = "Stage 2: one DEM response table for every orientation (adaptive, with error bars), mapped onto each.";
+  i.description =
+      "Two steps with files between them. (1) The response table: `patches` DEM patches (a budget) sampled over the "
+      "plane of initial slope (below `friction_angle`) and slope variation from the pooled facets of every "
+      "orientation of the scenario (the cases of a sweep; a run without a sweep is one orientation), allocated "
+      "where they most reduce the error of the global expected fraction (a pilot of `pilot_fraction`, at least two "
+      "per bin, then n_b ~ bin area x bin spread; reproducible from `selection_seed`), run as work units "
+      "(`unit_threads` at a time, split over the ranks under mpirun; finished units and tables are never "
+      "recomputed). Written to DIR/response/: patches.csv, bins.csv (count, mean, std, standard error per bin: "
+      "slope 0-35 deg by 5, variation -2 to +2 deg by 0.5), response.json (DEM parameters and their digest, "
+      "protocol, engine revision, date, command line). `response_table` names an existing table instead; one of "
+      "other DEM parameters is refused, naming them. (2) Maps: every facet takes its bin's mean (facets and patches "
+      "beyond the grid clamped into the edge bins; an empty bin takes the nearest non-empty bin of its slope row, "
+      "else 0; the counts are in summary.json), per orientation summary.json (global fraction and per slope class "
+      "(low < 15, mid 15-30, high > 30 deg) mean with a 95 % bootstrap interval, std, fraction of facets at >= 3 %), "
+      "surface.vtp arrays expected_resurfacing_pct and expected_resurfacing_se_pct (a sweep's cases; a single run "
+      "publishes surface.expected_resurfacing for output.vtk_surface and writes resurfacing_map.csv), "
+      "resurfacing_map.png; across a sweep's orientations DIR/orientations.csv/png and DIR/surface.vtp with "
+      "probability_ge3_pct and mean_expected_resurfacing_pct per facet (DIR/resurfacing_probability.png).";
+  auto& p = i.parameters;
+  p.integer("patches", "655", "Patch budget of the response table (the seed study used 655).").range(1, 1e6);
+  p.integer("selection_seed", "1", "Seed of the patch draw (and of the bootstrap).").at_least(0);
+  p.real("pilot_fraction", "1", "0.3", "Share of the budget spent before the spreads are known (at least two per bin).")
+      .range(0.01, 1);
+  p.real("friction_angle", "deg", "35 deg", "Only facets with an initial slope below this are simulated.").range(1, 90);
+  p.integer("unit_threads", "0", "DEM units run at once on this machine (0: one per core; each unit single-threaded).")
+      .at_least(0);
+  p.path("response_table", "", "An existing response table (its folder or response.json) to use instead of computing "
+         "one; refused when its DEM digest is not this scenario's.").optional_value().existing();
+  p.integer("bootstrap", "2000", "Bootstrap replicates of the 95 % intervals.").range(100, 1e6);
+  declare_patch_parameters(p);
+  i.inputs = {
+      {"body.model", "BodyModel", "-", "Facet areas and normals", false, {}},
+      {"surface.acceleration", "FacetVec3", "m/s^2", "Net acceleration history (the units' drive)", false, {}},
+      {"surface.slope_stats", "SlopeStatistics", "-", "Initial slope and maximum change per facet", false, {}},
+  };
+  i.outputs = {
+      {"surface.expected_resurfacing", "FacetScalar", "%",
+       "Expected resurfaced fraction of each facet (a single run; NaN in a sweep's cases, whose maps follow the last case)",
+       false, {}},
+      {"surface.slope_class", "FacetScalar", "1", "0 low (< 15 deg), 1 mid, 2 high (> 30 deg); -1 lofting", false, {}},
+  };
+  i.is_output = true;
+  i.after_sweep = &ResurfacingStudy::after_sweep;
+  return i;
+}
+
+ResurfacingStudy::ResurfacingStudy(const Parameters& params, const RunContext& ctx) : Component(params, ctx) {
+  patch_protocol_from(params, ctx.out_dir);  // validate the DEM parameters now, before any work
+  if (params.has("response_table")) {  // a table of other DEM parameters is refused before any work
+    try {
+      load_response_table(params.string("response_table"), dem_parameters(params));
+    } catch (const RunError& e) {
+      params.fail("response_table", e.what());
+    }
+  }
+}
+
+void ResurfacingStudy::connect(Bus& bus) {
+  body_ = bus.input<BodyModelPtr>(channel("body.model"), name());
+  accel_ = bus.input<FacetField<Vec3>>(channel("surface.acceleration"), name());
+  stats_ = bus.input<SlopeStatisticsPtr>(channel("surface.slope_stats"), name());
+  resurfacing_signal_ = std::make_shared<ConstantSignal<FacetField<double>>>(FacetField<double>{});
+  class_signal_ = std::make_shared<ConstantSignal<FacetField<double>>>(FacetField<double>{});
+  bus.publish<FacetField<double>>(channel("surface.expected_resurfacing"), name(), resurfacing_signal_);
+  bus.publish<FacetField<double>>(channel("surface.slope_class"), name(), class_signal_);
+}
+
+// This orientation's facets (study_facets.vtp: the shape with area, slope, variation, |a0|,
+// lofting, centroid) and the units' drive (study_tape.bin: each facet's patch-frame
+// acceleration at every sync time), in the folder every rank shares.
+void ResurfacingStudy::collect(const std::string& dir) const {
+  const BodyModel& b = *body_.value();
+  const SlopeStatistics& st = *stats_.value();
+  const std::size_t n = b.facet_count();
+  std::vector<double> times;
+  for (double t = ctx_.t_start; t < ctx_.t_stop - 1e-9; t += ctx_.sync) times.push_back(t);
+  times.push_back(ctx_.t_stop);
+  const FacetField<Vec3> a0 = accel_.at(times.front());
+  std::vector<FacetColumn> cols;
+  for (const auto& name : kFacetArrays) cols.push_back({name, 1, std::vector<double>(n)});
+  for (std::size_t i = 0; i < n; ++i) {
+    cols[0].values[i] = b.areas[i];
+    cols[1].values[i] = st[i].initial_slope * kDeg;
+    cols[2].values[i] = st[i].max_change * kDeg;
+    cols[3].values[i] = a0[i].norm();
+    cols[4].values[i] = st[i].lofting_ever ? 1 : 0;
+    cols[5].values[i] = b.centroids[i].x(), cols[6].values[i] = b.centroids[i].y(), cols[7].values[i] = b.centroids[i].z();
+  }
+  if (ctx_.rank == 0) {
+    fs::create_directories(dir);
+    std::vector<PatchFrame> frames(n);
+    for (std::size_t i = 0; i < n; ++i) frames[i] = patch_frame(b.normals[i], a0[i]);
+    TapeWriter w(dir + "/" + kTapeFile, frames);
+    std::vector<Vec3> row(n);
+    for (double t : times) {
+      const FacetField<Vec3> a = accel_.at(t);
+      for (std::size_t i = 0; i < n; ++i) row[i] = frames[i].to_patch(a[i]);
+      w.append(t, row);
+    }
+    w.close();
+    write_surface_vtp(dir + "/" + kFacetsFile, b, cols);
+  }
+  if (ctx_.barrier) ctx_.barrier();
+}
+
+void ResurfacingStudy::finalize() {
+  const std::string shared = ctx_.shared_dir.empty() ? ctx_.out_dir : ctx_.shared_dir;
+  collect(shared);
+  const std::size_t n = body_.value()->facet_count();
+  if (!ctx_.sweep_case.empty()) {
+    // The table pools every case: it and the maps follow the last case (after_sweep).
+    resurfacing_signal_->set(FacetField<double>(n, std::nan("")));
+    class_signal_->set(FacetField<double>(n, std::nan("")));
+    summary_lines_ = {name() + ": facets and drive collected; the response table and the maps follow the last case"};
+    return;
+  }
+  auto log = [this](const std::string& s) { this->log(name() + ": " + s); };
+  const StudyCase c{fs::path(shared).filename().string(), shared};
+  const TableRun run = response_stage(shared, {c}, params_, ctx_, log);
+  const StudySettings set = settings_of(params_);
+  const OrientationMap m = map_orientation(run, c, set, ctx_, false);
+  resurfacing_signal_->set(m.summary.facet_pct);
+  FacetField<double> cls(n);
+  for (std::size_t i = 0; i < n; ++i) cls[i] = m.summary.facet_class[i];
+  class_signal_->set(cls);
+  summary_lines_ = m.lines;
+  summary_lines_.push_back("wrote " + shared + "/summary.json, resurfacing_map.png and " + run.table.dir +
+                           "/ (patches.csv, bins.csv, response.json)");
+  values_ = {{"global_pct", m.summary.global_pct}, {"global_pct_lo95", m.intervals[0].lo},
+             {"global_pct_hi95", m.intervals[0].hi}, {"patches", double(run.table.patches.size())}};
+  for (int k = 0; k < 3; ++k) {
+    std::string key = slope_class_name(k);
+    values_.emplace_back(key + "_mean_pct", m.summary.classes[k].mean_pct);
+    values_.emplace_back(key + "_std_pct", m.summary.classes[k].std_pct);
+    values_.emplace_back(key + "_frac_ge3", m.summary.classes[k].frac_ge_threshold);
+  }
+}
+
+void ResurfacingStudy::after_sweep(const SweepOutcome& o) {
+  const RunContext& ctx = *o.context;
+  auto log = [&ctx](const std::string& s) {
+    if (ctx.log) ctx.log("study: " + s);
+    else if (!ctx.quiet) std::cerr << "study: " << s << "\n";
+  };
+  std::vector<StudyCase> cases;
+  for (std::size_t k = 0; k < o.case_dirs.size(); ++k) cases.push_back({o.case_names[k], o.case_dirs[k]});
+  const TableRun run = response_stage(o.root, cases, *o.params, ctx, log);
+  const StudySettings set = settings_of(*o.params);
+  std::vector<OrientationMap> maps;
+  for (const auto& c : cases) {
+    maps.push_back(map_orientation(run, c, set, ctx, true));
+    if (ctx.rank == 0 && !ctx.quiet)
+      for (const auto& line : maps.back().lines) std::cout << line << "\n";
+  }
+  across_stage(o.root, cases, maps, set, ctx);
+  if (ctx.rank == 0 && !ctx.quiet)
+    std::cout << "study: wrote " << o.root << "/response/, per orientation summary.json, surface.vtp, resurfacing_map.png; "
+              << o.root << "/orientations.csv, orientations.png, surface.vtp, resurfacing_probability.png\n";
+}
+
+std::vector<std::string> ResurfacingStudy::summary() const { return summary_lines_; }
+
+std::vector<std::pair<std::string, double>> ResurfacingStudy::summary_values() const { return values_; }
+
+TIDESURF_REGISTER(ResurfacingStudy)
+
+}  // namespace tidesurf
