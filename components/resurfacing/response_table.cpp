@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 #include "components/dem/patch_parameters.hpp"
@@ -163,6 +164,24 @@ ResponseTable load_response_table(const std::string& where, const std::vector<st
   }
   t.bins = bin_response(t.patches, edges);
   return t;
+}
+
+std::vector<std::vector<std::size_t>> tilted_bed_batches(const dem::PatchProtocol& P, const std::vector<Vec3>& a0) {
+  std::vector<std::vector<std::size_t>> batches(1);
+  if (!(P.tilt_reuse_deg > 0)) {
+    for (std::size_t u = 0; u < a0.size(); ++u) batches[0].push_back(u);
+    return batches;
+  }
+  // The rounding of run_patch's tilted-bed key (patch_protocol.cpp): slope to the reuse step,
+  // |a0| to 1 % bins of its logarithm.
+  std::set<std::pair<long, long>> seen;
+  batches.resize(2);
+  for (std::size_t u = 0; u < a0.size(); ++u) {
+    const double slope = std::atan2(std::hypot(a0[u].x(), a0[u].y()), -a0[u].z()) * 180.0 / M_PI;
+    const std::pair<long, long> group{std::lround(slope / P.tilt_reuse_deg), std::lround(std::log(a0[u].norm()) / 0.01)};
+    batches[seen.insert(group).second ? 0 : 1].push_back(u);
+  }
+  return batches;
 }
 
 BinTable bin_response(const std::vector<ResponsePatch>& patches, const BinEdges& edges) {

@@ -16,6 +16,7 @@
 #include <utility>
 #include <vector>
 
+#include "components/dem/patch_protocol.hpp"
 #include "components/resurfacing/resurfacing_statistics.hpp"
 #include "framework/json.hpp"
 #include "framework/parameters.hpp"
@@ -65,6 +66,13 @@ struct ResponseTable {
 ResponseTable load_response_table(const std::string& dir_or_json, const std::vector<std::pair<std::string, std::string>>& dem);
 /// True if dir/response.json exists (a finished table, whatever its digest).
 bool response_table_exists(const std::string& dir);
+
+/// Units in the order that builds each shared tilted bed once: with tilt_reuse, patches whose
+/// initial slope rounds to the same step and |a0| to the same 1 % bin share a tilted and settled
+/// bed (dem::run_patch's cache key); batch 0 holds the first unit of each such group, batch 1
+/// the others, which run after batch 0 and find the bed built. One batch when tilt_reuse is off.
+/// `a0` is each unit's patch-frame acceleration at the window start.
+std::vector<std::vector<std::size_t>> tilted_bed_batches(const dem::PatchProtocol& protocol, const std::vector<Vec3>& a0);
 
 /// Bin results of the patches (slope, variation, resurfaced %).
 BinTable bin_response(const std::vector<ResponsePatch>& patches, const BinEdges& edges);

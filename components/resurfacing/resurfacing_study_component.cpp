@@ -10,7 +10,6 @@
 #include <fstream>
 #include <iostream>
 #include <map>
-#include <set>
 
 #include "components/dem/patch_parameters.hpp"
 #include "components/dem/patch_unit.hpp"
@@ -116,14 +115,6 @@ struct PoolEntry {
   double a0 = 0;
 };
 
-/// Tilted-bed group of a patch when patches share tilted beds (tilt_reuse > 0): the rounding
-/// of dem::run_patch's tilted-bed key (slope to the reuse step, |a0| to 1 % bins), so the first
-/// unit of a group builds the bed and the others find it (they run after it).
-std::pair<long, long> tilt_group(const dem::PatchProtocol& P, const Vec3& a0) {
-  const double slope = std::atan2(std::hypot(a0.x(), a0.y()), -a0.z()) * kDeg;
-  return {std::lround(slope / P.tilt_reuse_deg), std::lround(std::log(a0.norm()) / 0.01)};
-}
-
 Json dem_json(const std::vector<std::pair<std::string, std::string>>& dem) {
   Json j = Json::object();
   for (const auto& [k, v] : dem) j[k] = v;
@@ -221,15 +212,9 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
       return read_patch_result(spec.out_dir, spec.facet, keys[u], &done);
     };
     // With shared tilted beds, the first unit of each group runs before the others of it.
-    std::vector<std::vector<std::size_t>> batches(1);
-    if (protocol.tilt_reuse_deg > 0) {
-      std::set<std::pair<long, long>> seen;
-      batches.assign(2, {});
-      for (std::size_t u = 0; u < units.size(); ++u)
-        batches[seen.insert(tilt_group(protocol, history.at(units[u]).a.front())).second ? 0 : 1].push_back(u);
-    } else {
-      for (std::size_t u = 0; u < units.size(); ++u) batches[0].push_back(u);
-    }
+    std::vector<Vec3> a0(units.size());
+    for (std::size_t u = 0; u < units.size(); ++u) a0[u] = history.at(units[u]).a.front();
+    const std::vector<std::vector<std::size_t>> batches = tilted_bed_batches(protocol, a0);
     for (std::size_t b = 0; b < batches.size(); ++b) {
       const auto& batch = batches[b];
       WorkUnitsOptions wo;
