@@ -8,6 +8,7 @@
 # this contact has not been run to the end), so the table is ~8,500 core-hours, 33 times less
 # than one table per orientation. The 33 dynamics cases take minutes each. A cluster job (the patches spread over the ranks; finished ones are never recomputed):
 #   mpirun -np 256 build/release/tidesurf run scenarios/apophis_2029_study.yaml
+# Slurm and mpirun host-list scripts, the rank limit and the resume: examples/cluster/README.md.
 # Outputs: out/apophis_2029_study/response/ (patches.csv, bins.csv, response.json), per
 # orientation <case>/ (summary.json, surface.vtp, resurfacing_map.png), and orientations.csv/png,
 # surface.vtp and resurfacing_probability.png across them.

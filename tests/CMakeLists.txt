@@ -45,3 +45,6 @@ foreach(dir IN LISTS _dirs)
   vtk_module_autoinit(TARGETS test_${name} MODULES ${VTK_LIBRARIES})
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT "TIDESURF_QUIET=1")
 endforeach()
+
+# Checks of examples/, the Python module and the installed package (shell and Python drivers).
+add_subdirectory(ecosystem)

@@ -1,0 +1,7 @@
+# Checks of what sits around the C++ core, driven by shell and Python: the cluster scripts
+# (examples/cluster/), the Python module, the installed CMake package, the ParaView views'
+# data access. Each skips (exit 77) with a message when its tool is missing.
+add_test(NAME cluster_scripts
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cluster_scripts.sh ${CMAKE_SOURCE_DIR} $<TARGET_FILE:tidesurf>
+                 ${CMAKE_CURRENT_BINARY_DIR}/cluster_work)
+set_tests_properties(cluster_scripts PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 ENVIRONMENT "TIDESURF_QUIET=1")
