@@ -116,8 +116,17 @@ int command_run(const std::vector<std::string>& argv) {
 
 int command_validate(const std::vector<std::string>& argv) {
   Args a = parse_args(argv, {}, {});
-  auto scenario = Scenario::load(need_scenario(a, "validate"), a.load);
-  std::cout << scenario->plan() << "scenario is valid; nothing was run\n";
+  std::string path = need_scenario(a, "validate");
+  auto scenario = Scenario::load(path, a.load);
+  std::cout << scenario->plan();
+  // A sweep is valid when every case is: each is loaded with its overrides, and a bad one is
+  // reported at its line in the file.
+  std::vector<SweepCase> cases = read_sweep(path, a.load.overrides);
+  if (!cases.empty()) {
+    validate_sweep(path, a.load, cases);
+    std::cout << "sweep: " << cases.size() << " case" << (cases.size() == 1 ? "" : "s") << ", each valid\n";
+  }
+  std::cout << "scenario is valid; nothing was run\n";
   return kOk;
 }
 

@@ -72,6 +72,12 @@ class Component {
   virtual void initialize(double /*t0*/) {}
   virtual void advance(double /*t_from*/, double /*t_to*/) {}
   virtual void finalize() {}
+  /// Bytes this component writes per sync interval (its rows), for the estimate that refuses
+  /// runs above run.max_output_mb before they start. Known after construction; 0: nothing per sync.
+  virtual double output_bytes_per_sync() const { return 0; }
+  /// Files this component writes, relative to the run folder; the scenario checks them when it
+  /// is loaded (inside the folder, no two alike, none of the runner's own files).
+  virtual std::vector<std::string> output_files() const { return {}; }
   /// Lines for the end-of-run summary (e.g. "mean slope 12.3 deg").
   virtual std::vector<std::string> summary() const { return {}; }
   /// Named numbers of the run (e.g. {"global_resurfaced_pct", 1.1}); a sweep tables them

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "framework/errors.hpp"
+#include "framework/output_file.hpp"
 
 namespace tidesurf {
 
@@ -50,9 +51,8 @@ void write_file_atomic(const std::string& path, const std::string& text) {
     std::ofstream f(tmp, std::ios::binary);
     if (!f) throw RunError("cannot write " + tmp + " (does the folder exist and is it writable?)");
     f << text;
-    if (!f) throw RunError("write failed on " + tmp + " (disk full?)");
+    commit_stream(f, path);  // checks the close too: a full disk shows at the flush
   }
-  std::filesystem::rename(tmp, path);
 }
 
 }  // namespace tidesurf

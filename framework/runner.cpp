@@ -12,6 +12,7 @@
 
 #include "framework/json.hpp"
 #include "framework/progress.hpp"
+#include "framework/run_lock.hpp"
 #include "framework/time_scales.hpp"
 #include "framework/units.hpp"
 
@@ -112,6 +113,11 @@ void initialize_scenario(Scenario& sc) {
 RunReport run_scenario(Scenario& sc) {
   RunContext& ctx = sc.context;
   std::filesystem::create_directories(ctx.out_dir);
+  // Before anything is written: a second run into this folder must not touch its files (not
+  // even a "failed" manifest).
+  std::string stale;
+  RunFolderLock lock(ctx.out_dir, &stale);
+  if (!stale.empty() && ctx.log) ctx.log("tidesurf: " + stale);
   if (ctx.threads > 0) omp_set_num_threads(ctx.threads);
   RunReport report;
   std::string started = utc_now();
@@ -126,7 +132,7 @@ RunReport run_scenario(Scenario& sc) {
     }
     Progress progress(ctx.scenario_name, ctx.quiet);
     const double span = ctx.t_stop - ctx.t_start;
-    long steps = static_cast<long>(std::ceil(span / ctx.sync - 1e-9));
+    const long steps = sync_steps(ctx);  // bounded by run.max_steps when the scenario was loaded
     for (long s = 0; s < steps; ++s) {
       double from = ctx.t_start + s * ctx.sync;
       double to = (s + 1 == steps) ? ctx.t_stop : ctx.t_start + (s + 1) * ctx.sync;

@@ -7,14 +7,19 @@
 #include <cstdio>
 #include <filesystem>
 #include <functional>
+#include <limits>
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <set>
 #include <sstream>
+#include <thread>
 
+#include "framework/output_file.hpp"
 #include "framework/registry.hpp"
 #include "framework/time_scales.hpp"
 #include "framework/units.hpp"
+#include "framework/yaml_guard.hpp"
 
 namespace tidesurf {
 
@@ -30,11 +35,27 @@ const ParameterSet& Scenario::top_level_parameters() {
     s.real("time.stop", "h", "3 h", "End of the window, relative to time.epoch.");
     s.real("time.sync", "s", "60 s", "Interval between bus synchronisations; outputs are written at these times.")
         .above(0);
-    s.integer("run.threads", "0", "Worker threads for parallel work (0: all cores).").at_least(0);
+    s.integer("run.threads", "0", "Worker threads for parallel work (0: all cores; at most 8 x the hardware threads).")
+        .at_least(0);
+    s.integer("run.max_steps", "1000000",
+              "Refuse a run of more sync intervals than this ((time.stop - time.start) / time.sync); raise it for a "
+              "deliberately long run.")
+        .at_least(1);
+    s.integer("run.max_output_mb", "20000",
+              "Refuse a run whose outputs are estimated above this many MB (1 MB = 10^6 bytes; the estimate counts "
+              "the rows and columns of every per-sync output); raise it for a deliberately large run.")
+        .at_least(1);
     return s;
   }();
   return set;
 }
+
+int hardware_threads() {
+  unsigned n = std::thread::hardware_concurrency();
+  return n == 0 ? 1 : static_cast<int>(n);
+}
+
+int max_thread_count() { return kThreadsPerCore * hardware_threads(); }
 
 namespace {
 
@@ -47,8 +68,11 @@ std::string read_file(const std::string& path) {
 }
 
 YAML::Node parse_yaml(const std::string& text, const std::string& label) {
+  check_yaml_text(text, label, scenario_yaml_limits());
   try {
-    return YAML::Load(text);
+    YAML::Node root = YAML::Load(text);
+    check_yaml_tree(root, label, scenario_yaml_limits());
+    return root;
   } catch (const YAML::Exception& e) {
     SourceLocation loc;
     loc.file = label;
@@ -75,11 +99,12 @@ YAML::Node without_marks(const YAML::Node& n) {
 
 }  // namespace
 
-void apply_override(void* yaml_root, const std::string& assignment) {
+void apply_override(void* yaml_root, const std::string& assignment, const SourceLocation* origin) {
   YAML::Node& root = *static_cast<YAML::Node*>(yaml_root);
   size_t eq = assignment.find('=');
   SourceLocation where;
-  where.file = "--set";
+  if (origin) where = *origin;
+  else where.file = "--set";
   if (eq == std::string::npos || eq == 0)
     throw InputError(where, "'" + assignment + "' is not key.path=value (e.g. --set time.stop=1h)");
   std::string path = assignment.substr(0, eq);
@@ -101,10 +126,17 @@ void apply_override(void* yaml_root, const std::string& assignment) {
     cur.reset(next);
   }
   YAML::Node parsed;
+  // The value is checked like a file before anything walks it: an alias bomb or a
+  // self-referencing alias (&a [*a]) must be refused, not expanded.
+  std::string label = where.file == "--set" ? "--set " + path : where.file;
   try {
+    check_yaml_text(value, label, override_yaml_limits());
     parsed = YAML::Load(value);
+    check_yaml_tree(parsed, label, override_yaml_limits());
   } catch (const YAML::Exception& e) {
     throw InputError(where, "value '" + value + "' is not valid YAML: " + e.msg);
+  } catch (const InputError& e) {
+    throw InputError(where, e.message());
   }
   // Rebuilt from constructors, the override's nodes have no position in the file: their
   // errors say "--set" instead of pointing at a line that does not hold them.
@@ -130,7 +162,38 @@ std::unique_ptr<Scenario> Scenario::from_text(const std::string& text, const std
     loc.line = 1;
     throw InputError(loc, "a scenario is a YAML map with keys scenario, time, run, components, outputs");
   }
-  for (const auto& o : options.overrides) apply_override(&root, o);
+  for (size_t i = 0; i < options.overrides.size(); ++i)
+    apply_override(&root, options.overrides[i],
+                   i < options.override_origins.size() ? &options.override_origins[i] : nullptr);
+  try {
+    build(*sc, root, file, base_dir, options);
+  } catch (const InputError& e) {
+    // A value from an override has no position in the file ("--set"); when the override came
+    // from the scenario's own sweep, point at the case's line instead.
+    if (e.where().file != "--set") throw;
+    const SourceLocation* origin = nullptr;
+    size_t best = 0;
+    for (size_t i = 0; i < options.overrides.size() && i < options.override_origins.size(); ++i) {
+      std::string key = options.overrides[i].substr(0, options.overrides[i].find('='));
+      const std::string& k = e.where().key;
+      bool covers = k == key || k.rfind(key + ".", 0) == 0 || k.rfind(key + "[", 0) == 0 || k.rfind(key + " ", 0) == 0;
+      if (covers && key.size() >= best) {
+        best = key.size();
+        origin = &options.override_origins[i];
+      }
+    }
+    if (!origin) throw;
+    SourceLocation where = *origin;
+    where.key = e.where().key;
+    throw InputError(where, e.message());
+  }
+  return sc;
+}
+
+void Scenario::build(Scenario& scenario, const YAML::Node& root_node, const std::string& file,
+                     const std::string& base_dir, const LoadOptions& options) {
+  Scenario* sc = &scenario;
+  const YAML::Node& root = root_node;
 
   // Top level: the reserved keys hold the graph; the rest is declared like any component's.
   sc->top = validate_parameters(top_level_parameters(), root, file, "", base_dir, {"components", "outputs", "sweep"});
@@ -145,7 +208,20 @@ std::unique_ptr<Scenario> Scenario::from_text(const std::string& text, const std
   ctx.t_start = sc->top.real("time.start");
   ctx.t_stop = sc->top.real("time.stop");
   ctx.sync = sc->top.real("time.sync");
-  ctx.threads = static_cast<int>(sc->top.integer("run.threads"));
+  ctx.threads = static_cast<int>(std::min<long>(sc->top.integer("run.threads"), 1L << 30));
+  if (ctx.threads > max_thread_count())
+    sc->top.fail("run.threads", "run.threads = " + std::to_string(sc->top.integer("run.threads")) + " is more than " +
+                                    std::to_string(kThreadsPerCore) + " x the " + std::to_string(hardware_threads()) +
+                                    " hardware threads of this machine (" + std::to_string(max_thread_count()) +
+                                    "); more only oversubscribe, and a few thousand exhaust the thread library; "
+                                    "0 uses every core");
+  // The name is the default run folder out/<name>: a path there would write elsewhere.
+  if (sc->top.has("scenario.name")) {
+    const std::string& n = ctx.scenario_name;
+    if (n.empty() || n == "." || n == ".." || n.find('/') != std::string::npos || n.find('\\') != std::string::npos)
+      sc->top.fail("scenario.name", "scenario.name '" + n + "' must be a plain name (it names the folder out/<name>); "
+                                    "no '/', no '..'; use --out DIR to write somewhere else");
+  }
   ctx.quiet = options.quiet;
   // stop == start is a static scene: one sample, no stepping.
   if (!(ctx.t_stop >= ctx.t_start))
@@ -237,7 +313,101 @@ std::unique_ptr<Scenario> Scenario::from_text(const std::string& text, const std
   if (!any)
     throw InputError(root_loc, "nothing to compute: no output component (output.*) and no 'outputs:' list");
   sc->resolve();
-  return sc;
+  // "Same inputs" (a finished sweep case is skipped) means the same bytes of every input file
+  // too: an edited table or shape must be recomputed.
+  sc->inputs_hash = fnv1a_hex(sc->inputs_hash + input_files_digest(*sc));
+  check_output_names(*sc);
+  check_resources(*sc);
+}
+
+std::string Scenario::input_files_digest(const Scenario& sc) {
+  Digest d;
+  const Registry& reg = Registry::instance();
+  for (const auto& n : sc.nodes) {
+    const ComponentInfo* info = reg.find(n.type);
+    if (!info) continue;
+    const Parameters& p = n.component->params();
+    for (const auto& spec : info->parameters.specs()) {
+      if (spec.type != ParamType::Path || !p.has(spec.key)) continue;
+      const std::string& path = p.string(spec.key);
+      std::error_code ec;
+      if (!std::filesystem::is_regular_file(path, ec)) continue;  // folders (caches) are not inputs
+      std::ifstream f(path, std::ios::binary);
+      d.add(path);
+      char buf[1 << 16];
+      while (f.read(buf, sizeof buf) || f.gcount() > 0) d.add(buf, static_cast<std::size_t>(f.gcount()));
+    }
+  }
+  return d.hex();
+}
+
+void Scenario::check_output_names(Scenario& sc) {
+  std::vector<std::pair<std::string, const ScenarioNode*>> seen;
+  for (size_t i : sc.order) {
+    const ScenarioNode& n = sc.nodes[i];
+    const Parameters& p = n.component->params();
+    auto fail = [&](const std::string& message) {
+      if (p.has("file")) p.fail("file", message);
+      throw InputError(n.where, message);
+    };
+    for (const auto& file : n.component->output_files()) {
+      std::string problem = output_name_problem(file);
+      if (!problem.empty()) fail("'" + n.name + "' (" + n.type + "): " + problem);
+      std::string norm = std::filesystem::path(file).lexically_normal().generic_string();
+      for (const auto& own : runner_files())
+        if (norm == own)
+          fail("'" + n.name + "' would write " + file + ", which the run itself writes (" + join(runner_files()) +
+               "); choose another name");
+      for (const auto& [other, owner] : seen)
+        if (other == norm)
+          fail("'" + n.name + "' and '" + owner->name + "' (line " + std::to_string(owner->where.line) +
+               ") would both write " + file + "; give one of them another 'file:'");
+      seen.emplace_back(norm, &n);
+    }
+  }
+}
+
+long sync_steps(const RunContext& ctx) {
+  const double span = ctx.t_stop - ctx.t_start;
+  if (!(span > 0)) return 0;
+  // The 1e-9 tolerance: a window of exactly k syncs is k steps, not k + 1 (rounding).
+  double steps = std::ceil(span / ctx.sync - 1e-9);
+  if (!(steps < 9e18)) return std::numeric_limits<long>::max();
+  return std::max(1L, static_cast<long>(steps));
+}
+
+void Scenario::check_resources(Scenario& sc) {
+  const RunContext& ctx = sc.context;
+  const long steps = sync_steps(ctx);
+  const long max_steps = sc.top.integer("run.max_steps");
+  if (steps > max_steps) {
+    char buf[200];
+    std::snprintf(buf, sizeof buf, "%.3g sync intervals of %s over %s", (ctx.t_stop - ctx.t_start) / ctx.sync,
+                  format_quantity(ctx.sync, "s").c_str(), format_quantity(ctx.t_stop - ctx.t_start, "h").c_str());
+    sc.top.fail("time.sync", std::string("the window is ") + buf + ", more than run.max_steps = " +
+                                 std::to_string(max_steps) + "; use a longer time.sync or a shorter window, or raise "
+                                 "run.max_steps for a deliberately long run");
+  }
+  double bytes = 0;
+  std::string biggest;
+  double biggest_bytes = 0;
+  for (size_t i : sc.order) {
+    double b = sc.nodes[i].component->output_bytes_per_sync() * double(steps + 1);
+    bytes += b;
+    if (b > biggest_bytes) {
+      biggest_bytes = b;
+      biggest = sc.nodes[i].name;
+    }
+  }
+  sc.estimated_output_bytes = bytes;
+  const double max_bytes = 1e6 * double(sc.top.integer("run.max_output_mb"));
+  if (bytes > max_bytes) {
+    char buf[240];
+    std::snprintf(buf, sizeof buf, "the outputs are estimated at %.3g MB (%ld rows; most from '%s'), more than "
+                  "run.max_output_mb = %ld", bytes / 1e6, steps + 1, biggest.c_str(), sc.top.integer("run.max_output_mb"));
+    sc.top.fail("time.sync", std::string(buf) + "; use a longer time.sync, fewer channels or a shorter window, or raise "
+                                                "run.max_output_mb");
+  }
 }
 
 void Scenario::resolve() {
@@ -317,6 +487,10 @@ std::string Scenario::plan() const {
   out << "  window " << format_quantity(context.t_start, "h") << " .. " << format_quantity(context.t_stop, "h")
       << " from " << format_epoch_tdb(context.epoch_tdb) << ", sync " << format_quantity(context.sync, "s") << "\n";
   out << "  output folder " << context.out_dir << "\n";
+  char est[120];
+  std::snprintf(est, sizeof est, "  %ld sync steps, outputs estimated at %.3g MB\n", sync_steps(context),
+                estimated_output_bytes / 1e6);
+  out << est;
   out << "build order:\n";
   int k = 1;
   for (size_t i : order) {

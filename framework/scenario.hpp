@@ -11,6 +11,10 @@
 #include "framework/component.hpp"
 #include "framework/digest.hpp"
 
+namespace YAML {
+class Node;
+}
+
 namespace tidesurf {
 
 struct ScenarioNode {
@@ -31,6 +35,9 @@ struct LoadOptions {
   /// Build only these components (and what they need) instead of the requested outputs;
   /// e.g. `tidesurf field` builds just the gravity component and its inputs.
   std::vector<std::string> build_only;
+  /// Where each override came from, when not the command line (a sweep case's line in the
+  /// file); errors in its value point there. Shorter than `overrides`: the rest are "--set".
+  std::vector<SourceLocation> override_origins;
 };
 
 class Scenario {
@@ -46,20 +53,42 @@ class Scenario {
 
   RunContext context;
   std::string text;                 ///< the scenario as read (for the manifest)
-  std::string inputs_hash;          ///< FNV-1a of the text and the overrides: same inputs, same hash
+  std::string inputs_hash;          ///< FNV-1a of the text, the overrides and every input file's bytes
   Parameters top;                   ///< validated top-level values
   std::vector<ScenarioNode> nodes;  ///< in file order
   std::vector<size_t> order;        ///< needed nodes, producers before consumers
   Bus bus;
+  double estimated_output_bytes = 0;  ///< every output written per sync, over the window
 
   /// "what would be built and in which order" for `tidesurf validate`.
   std::string plan() const;
 
  private:
+  static void build(Scenario& sc, const YAML::Node& root, const std::string& file, const std::string& base_dir,
+                    const LoadOptions& options);
   void resolve();
+  /// Refuse a window of more than run.max_steps sync intervals, or outputs estimated above
+  /// run.max_output_mb, before anything runs (validate and run alike).
+  static void check_resources(Scenario& sc);
+  /// Refuse output files that leave the run folder, collide with each other or with the
+  /// runner's own files (manifest.json, ...).
+  static void check_output_names(Scenario& sc);
+  /// Digest of the bytes of every existing file a Path parameter names.
+  static std::string input_files_digest(const Scenario& sc);
 };
 
-/// Apply "a.b.c=value" to a YAML tree (the value parsed as YAML). Throws InputError.
-void apply_override(void* yaml_root, const std::string& assignment);
+/// Sync intervals of the window, ceil((stop - start) / sync); 0 for a static scene; saturates
+/// at LONG_MAX instead of overflowing.
+long sync_steps(const RunContext& ctx);
+
+/// Thread counts above this multiple of the hardware threads are refused: they only
+/// oversubscribe, and libgomp crashes when asked for tens of thousands.
+constexpr int kThreadsPerCore = 8;
+int hardware_threads();
+int max_thread_count();  ///< kThreadsPerCore x hardware_threads()
+
+/// Apply "a.b.c=value" to a YAML tree (the value parsed as YAML, within override_yaml_limits).
+/// Throws InputError at `origin` (default: "--set").
+void apply_override(void* yaml_root, const std::string& assignment, const SourceLocation* origin = nullptr);
 
 }  // namespace tidesurf

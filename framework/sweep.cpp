@@ -13,6 +13,8 @@
 #include "framework/json.hpp"
 #include "framework/progress.hpp"
 #include "framework/registry.hpp"
+#include "framework/run_lock.hpp"
+#include "framework/yaml_guard.hpp"
 
 namespace tidesurf {
 
@@ -27,15 +29,20 @@ std::string safe_name(const std::string& s) {
 }  // namespace
 
 std::vector<SweepCase> read_sweep(const std::string& path, const std::vector<std::string>& overrides) {
-  YAML::Node root;
-  try {
-    root = YAML::LoadFile(path);
-  } catch (const YAML::BadFile&) {
+  std::ifstream file(path, std::ios::binary);
+  if (!file || std::filesystem::is_directory(path))
     throw InputError("cannot read scenario file '" + path + "': no such file or not readable");
+  std::stringstream text;
+  text << file.rdbuf();
+  YAML::Node root;
+  check_yaml_text(text.str(), path, scenario_yaml_limits());
+  try {
+    root = YAML::Load(text.str());
   } catch (const YAML::Exception& e) {
     SourceLocation loc{path, e.mark.line + 1, e.mark.column + 1, ""};
     throw InputError(loc, "malformed YAML: " + e.msg);
   }
+  check_yaml_tree(root, path, scenario_yaml_limits());
   std::vector<SweepCase> cases;
   if (!root.IsMap()) return cases;
   for (const auto& o : overrides)
@@ -64,6 +71,8 @@ std::vector<SweepCase> read_sweep(const std::string& path, const std::vector<std
         YAML::Emitter e;
         e << YAML::Flow << kv->second;
         sc.overrides.push_back(kv->first.as<std::string>() + "=" + e.c_str());
+        sc.origins.push_back(location_of(kv->second, path, "sweep.cases." + it->first.as<std::string>() + "." +
+                                                               kv->first.as<std::string>()));
       }
       cases.push_back(sc);
     }
@@ -74,21 +83,55 @@ std::vector<SweepCase> read_sweep(const std::string& path, const std::vector<std
   std::string k = key.as<std::string>();
   std::string prefix = sweep["name"] ? sweep["name"].as<std::string>() : k.substr(k.rfind('.') + 1);
   std::vector<std::string> values;
+  std::vector<SourceLocation> value_origins;
   if (YAML::Node v = sweep["values"]) {
     if (!v.IsSequence()) throw InputError(location_of(v, path, "sweep.values"), "'values' is a list");
-    for (const auto& item : v) values.push_back(item.as<std::string>());
+    for (const auto& item : v) {
+      if (!item.IsScalar())
+        throw InputError(location_of(item, path, "sweep.values"), "each of 'values' is a single value");
+      values.push_back(item.as<std::string>());
+      value_origins.push_back(location_of(item, path, "sweep.values"));
+    }
   } else if (YAML::Node r = sweep["range"]) {
     SourceLocation rw = location_of(r, path, "sweep.range");
     if (!r.IsMap() || !r["count"]) throw InputError(rw, "'range' is {from: N, count: M} (integers)");
     long from = r["from"] ? r["from"].as<long>() : 0;
     long count = r["count"].as<long>();
     if (count < 1 || count > 100000) throw InputError(rw, "'count' must be between 1 and 100000");
-    for (long i = 0; i < count; ++i) values.push_back(std::to_string(from + i));
+    for (long i = 0; i < count; ++i) {
+      values.push_back(std::to_string(from + i));
+      value_origins.push_back(rw);
+    }
   } else {
     throw InputError(where, "a sweep over 'key' needs 'values: [...]' or 'range: {from, count}'");
   }
-  for (const auto& v : values) cases.push_back({safe_name(prefix + "_" + v), {k + "=" + v}});
+  for (size_t i = 0; i < values.size(); ++i)
+    cases.push_back({safe_name(prefix + "_" + values[i]), {k + "=" + values[i]}, {value_origins[i]}});
   return cases;
+}
+
+LoadOptions case_options(const LoadOptions& options, const SweepCase& c) {
+  LoadOptions o = options;
+  // Command-line overrides first ("--set"), then the case's, each with its line in the file.
+  o.override_origins.resize(options.overrides.size());
+  for (auto& origin : o.override_origins)
+    if (origin.file.empty()) origin.file = "--set";
+  o.overrides.insert(o.overrides.end(), c.overrides.begin(), c.overrides.end());
+  o.override_origins.insert(o.override_origins.end(), c.origins.begin(), c.origins.end());
+  return o;
+}
+
+void validate_sweep(const std::string& path, const LoadOptions& options, const std::vector<SweepCase>& cases) {
+  std::vector<std::string> names;
+  for (const auto& c : cases) {
+    if (std::find(names.begin(), names.end(), c.name) != names.end())
+      throw InputError(c.origins.empty() ? SourceLocation{path, 0, 0, "sweep"} : c.origins.front(),
+                       "two sweep cases share the folder name '" + c.name + "'; give them different names");
+    names.push_back(c.name);
+    LoadOptions o = case_options(options, c);
+    if (!o.out_dir.empty()) o.out_dir += "/" + c.name;
+    Scenario::load(path, o);
+  }
 }
 
 bool finished_with(const std::string& dir, const std::string& inputs_hash) {
@@ -100,14 +143,20 @@ bool finished_with(const std::string& dir, const std::string& inputs_hash) {
 int run_sweep(const std::string& path, const LoadOptions& options, const std::vector<SweepCase>& cases,
               const SweepOptions& sweep_options) {
   std::string root_dir;
+  std::unique_ptr<RunFolderLock> lock;  // the sweep's folder (cases.csv); each case locks its own
   std::vector<std::pair<std::string, std::vector<std::pair<std::string, double>>>> table;
   int ran = 0;
+  // Every case is checked before any runs: a bad case 17 must not wait for 16 finished ones.
+  validate_sweep(path, options, cases);
   Progress progress("sweep", options.quiet);
   for (size_t c = 0; c < cases.size(); ++c) {
-    LoadOptions o = options;
-    o.overrides.insert(o.overrides.end(), cases[c].overrides.begin(), cases[c].overrides.end());
+    LoadOptions o = case_options(options, cases[c]);
     auto probe = Scenario::load(path, o);
-    if (root_dir.empty()) root_dir = options.out_dir.empty() ? probe->context.out_dir : options.out_dir;
+    if (root_dir.empty()) {
+      root_dir = options.out_dir.empty() ? probe->context.out_dir : options.out_dir;
+      if (sweep_options.prepare) sweep_options.prepare(*probe);  // sets the rank: only rank 0 owns the folder
+      if (probe->context.rank == 0) lock = std::make_unique<RunFolderLock>(root_dir);
+    }
     o.out_dir = root_dir + "/" + cases[c].name;
     auto sc = Scenario::load(path, o);
     if (sweep_options.prepare) sweep_options.prepare(*sc);

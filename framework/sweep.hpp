@@ -19,6 +19,7 @@ namespace tidesurf {
 struct SweepCase {
   std::string name;                    ///< folder name under the run folder
   std::vector<std::string> overrides;  ///< "key.path=value", applied after --set
+  std::vector<SourceLocation> origins; ///< each override's line in the scenario file
 };
 
 /// The scenario's sweep (empty when it has none), after the command line's `--set` overrides
@@ -29,6 +30,10 @@ struct SweepOptions {
   bool fresh = false;  ///< recompute finished cases too
   std::function<void(Scenario&)> prepare;  ///< sets rank hooks and logging on each case
 };
+
+/// Load every case (overrides applied, graph resolved) without running any; throws the first
+/// case's InputError at the case's line in the file.
+void validate_sweep(const std::string& scenario_path, const LoadOptions& options, const std::vector<SweepCase>& cases);
 
 /// Run every case; returns the number of cases run (not skipped). Writes DIR/cases.csv.
 int run_sweep(const std::string& scenario_path, const LoadOptions& options, const std::vector<SweepCase>& cases,

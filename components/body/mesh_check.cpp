@@ -91,7 +91,7 @@ int handle_duplicates(TriangleMesh& m, bool weld, int& unreferenced) {
     throw MeshError(m.source + ": vertex " + std::to_string(first_dup) +
                     " (0-based) has the same coordinates as vertex " +
                     std::to_string(first_of[first_dup]) + "; " + std::to_string(duplicates) +
-                    " duplicated vertices in all. Weld them (weld_duplicates: true) or fix the "
+                    " duplicated vertices in all. Weld them (weld: true in body.shape) or fix the "
                     "file");
   // Weld onto the first occurrence, then keep only referenced vertices (in their order).
   std::vector<char> keep(nv, 0);

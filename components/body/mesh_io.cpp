@@ -4,6 +4,7 @@
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -18,6 +19,9 @@ struct Line {
 
 // Read every non-empty line, strip CR (Itokawa's table has CRLF) and '#' comments.
 std::vector<Line> read_lines(const std::string& path) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(path, ec))
+    throw MeshError(path + ": is a folder, not a shape file; give the OBJ or PDS table inside it");
   std::ifstream in(path);
   if (!in) throw MeshError(path + ": cannot open shape file (check the path and permissions)");
   std::vector<Line> lines;

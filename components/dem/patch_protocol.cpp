@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include "framework/output_file.hpp"
 
 namespace tidesurf::dem {
 
@@ -67,8 +68,8 @@ void write_moved_csv(const std::string& path, const std::vector<MovedRow>& rows)
       std::snprintf(buf, sizeof buf, "%.10g,%ld,%.9g,%.9g,", r.t, r.moved, r.max_displacement, r.kinetic_energy);
       f << buf << (r.moving < 0 ? std::string("nan") : std::to_string(r.moving)) << '\n';
     }
+    commit_stream(f, path);
   }
-  fs::rename(tmp, path);
 }
 
 namespace {

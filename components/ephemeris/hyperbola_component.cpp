@@ -1,7 +1,10 @@
 #include "components/ephemeris/hyperbola_component.hpp"
 
+#include <cmath>
+
 #include "components/ephemeris/ephemeris_ports.hpp"
 #include "framework/registry.hpp"
+#include "framework/units.hpp"
 
 namespace tidesurf {
 
@@ -24,6 +27,9 @@ ComponentInfo HyperbolaEphemeris::info() {
   p.real("inclination", "deg", "0 deg", "Inclination of the orbit plane to the inertial x-y plane.").range(0, 180);
   p.real("node", "deg", "0 deg", "Longitude of the ascending node.").range(-360, 360);
   p.real("arg_perigee", "deg", "0 deg", "Argument of perigee.").range(-360, 360);
+  p.real("planet_radius", "km", "6378.137 km",
+         "Radius of the planet (Earth's equatorial radius, WGS-84); a perigee_radius inside it is refused.")
+      .above(0);
   i.outputs = ephemeris_outputs();
   return i;
 }
@@ -43,6 +49,20 @@ HyperbolaParams to_orbit(const Parameters& p) {
 
 HyperbolaEphemeris::HyperbolaEphemeris(const Parameters& params, const RunContext& ctx)
     : Component(params, ctx), orbit_(to_orbit(params)) {
+  // Physical sanity: a perigee inside the planet is a collision, not a flyby, and a two-body
+  // Newtonian orbit faster than light is no orbit at all.
+  const HyperbolaParams& h = orbit_.params();
+  if (!(h.perigee_radius > params.real("planet_radius")))
+    params.fail("perigee_radius", "perigee_radius " + format_quantity(h.perigee_radius, "km") +
+                                      " is inside the planet (planet_radius " +
+                                      format_quantity(params.real("planet_radius"), "km") +
+                                      "): the body would hit it; a flyby needs a larger perigee_radius");
+  constexpr double kLightSpeed = 299792458.0;  // m/s
+  const double v_perigee = std::sqrt(h.v_inf * h.v_inf + 2 * h.gm / h.perigee_radius);
+  if (!(v_perigee < kLightSpeed))
+    params.fail(h.v_inf >= kLightSpeed ? "v_inf" : "perigee_radius",
+                "the speed at perigee would be " + format_quantity(v_perigee, "km/s") +
+                    ", not below the speed of light (299792.458 km/s); this Newtonian orbit is impossible");
   offset_ = ctx.epoch_tdb - params.epoch("perigee_epoch");
 }
 

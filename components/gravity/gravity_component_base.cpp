@@ -91,7 +91,11 @@ void save_cache(const std::string& path, const std::vector<FieldValue>& values) 
       double d[5] = {v.potential, v.acceleration.x(), v.acceleration.y(), v.acceleration.z(), v.laplacian};
       f.write(reinterpret_cast<const char*>(d), sizeof d);
     }
-    if (!f) return;  // a cache that cannot be written is only a lost saving
+    f.close();
+    if (!f) {  // a cache that cannot be written is only a lost saving, but never a cut-off one
+      std::filesystem::remove(tmp, ec);
+      return;
+    }
   }
   std::filesystem::rename(tmp, path, ec);
 }

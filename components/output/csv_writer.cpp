@@ -42,9 +42,12 @@ std::vector<Port> CsvWriter::inputs() const {
   return ports;
 }
 
+std::vector<std::string> CsvWriter::output_files() const {
+  return {params_.has("file") ? params_.string("file") : name() + ".csv"};
+}
+
 void CsvWriter::connect(Bus& bus) {
-  std::string file = params_.has("file") ? params_.string("file") : name() + ".csv";
-  path_ = ctx_.out_dir + "/" + file;
+  path_ = ctx_.out_dir + "/" + output_files().front();
   digits_ = static_cast<int>(params_.integer("digits"));
   header_ = {"t_s"};
   for (const auto& name : channels_) {
@@ -108,10 +111,14 @@ void CsvWriter::connect(Bus& bus) {
   }
 }
 
+double CsvWriter::output_bytes_per_sync() const {
+  // Up to four columns a channel (a quaternion), each ", -1.234...e+06": digits + 8 characters.
+  return 16.0 + double(channels_.size()) * 4.0 * (double(params_.integer("digits")) + 8.0);
+}
+
 void CsvWriter::initialize(double t0) {
-  out_.open(path_ + ".tmp");
-  if (!out_) throw RunError("cannot write " + path_ + " (is the output folder writable?)");
-  out_ << join(header_, ",") << "\n";
+  out_.open(path_);
+  out_.write(join(header_, ",") + "\n");
   write_row(t0);
 }
 
@@ -127,13 +134,12 @@ void CsvWriter::write_row(double t) {
     std::snprintf(buf, sizeof buf, ",%.*g", digits_, scale_.empty() ? values_[c] : values_[c] * scale_[c]);
     row += buf;
   }
-  out_ << row << "\n";
+  out_.write(row + "\n");
   ++rows_;
 }
 
 void CsvWriter::finalize() {
-  out_.close();
-  std::filesystem::rename(path_ + ".tmp", path_);
+  out_.commit();
 }
 
 std::vector<std::string> CsvWriter::summary() const {

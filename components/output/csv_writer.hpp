@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "framework/component.hpp"
+#include "framework/output_file.hpp"
 
 namespace tidesurf {
 
@@ -21,6 +22,8 @@ class CsvWriter : public Component {
   void advance(double t_from, double t_to) override;
   void finalize() override;
   std::vector<std::string> summary() const override;
+  double output_bytes_per_sync() const override;
+  std::vector<std::string> output_files() const override;
 
  private:
   void write_row(double t);
@@ -32,7 +35,7 @@ class CsvWriter : public Component {
   std::vector<double> values_;  ///< the row being written
   std::vector<double> scale_;  ///< per column: SI -> requested unit (empty: SI)
   int digits_ = 12;
-  std::ofstream out_;
+  OutputFile out_;
   long rows_ = 0;
 };
 

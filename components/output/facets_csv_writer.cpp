@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "framework/registry.hpp"
+#include "framework/output_file.hpp"
 
 namespace tidesurf {
 
@@ -24,6 +25,8 @@ ComponentInfo FacetsCsvWriter::info() {
 }
 
 void FacetsCsvWriter::connect(Bus& bus) { source_.connect(bus, name(), *this); }
+
+std::vector<std::string> FacetsCsvWriter::output_files() const { return {params_.string("file")}; }
 
 void FacetsCsvWriter::finalize() {
   const BodyModel& b = source_.body();
@@ -56,8 +59,7 @@ void FacetsCsvWriter::finalize() {
     }
     f << '\n';
   }
-  f.close();
-  std::filesystem::rename(path + ".tmp", path);
+  commit_stream(f, path);
 }
 
 std::vector<std::string> FacetsCsvWriter::summary() const {

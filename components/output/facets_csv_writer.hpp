@@ -14,6 +14,7 @@ class FacetsCsvWriter : public Component {
   void connect(Bus& bus) override;
   void finalize() override;
   std::vector<std::string> summary() const override;
+  std::vector<std::string> output_files() const override;
 
  private:
   FacetColumnSource source_;

@@ -9,6 +9,7 @@
 
 #include "components/output/plot_script.hpp"
 #include "framework/registry.hpp"
+#include "framework/output_file.hpp"
 
 namespace tidesurf {
 
@@ -110,8 +111,7 @@ void FiguresOutput::write_map_csv(const std::string& path) const {
     num(s.t_max_change);
     f << "," << (s.lofting_ever ? 1 : 0) << "\n";
   }
-  f.close();
-  std::filesystem::rename(path + ".tmp", path);
+  commit_stream(f, path);
 }
 
 void FiguresOutput::write_history_csv(const std::string& path, const std::vector<std::size_t>& facets) const {
@@ -135,8 +135,7 @@ void FiguresOutput::write_history_csv(const std::string& path, const std::vector
     }
     f << "\n";
   }
-  f.close();
-  std::filesystem::rename(path + ".tmp", path);
+  commit_stream(f, path);
 }
 
 void FiguresOutput::finalize() {

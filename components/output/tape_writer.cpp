@@ -46,6 +46,12 @@ TapeOutput::TapeOutput(const Parameters& params, const RunContext& ctx) : Compon
     params.fail("file", "give a plain file name (it is written inside the run folder), e.g. tape.bin");
 }
 
+std::vector<std::string> TapeOutput::output_files() const {
+  const std::string& f = params_.string("file");
+  const auto dot = f.rfind('.');
+  return {f, (dot == std::string::npos ? f : f.substr(0, dot)) + ".json"};
+}
+
 void TapeOutput::connect(Bus& bus) {
   body_ = bus.input<BodyModelPtr>(channel("body.model"), name());
   accel_ = bus.input<FacetField<Vec3>>(channel("surface.acceleration"), name());

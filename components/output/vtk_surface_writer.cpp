@@ -13,6 +13,7 @@
 
 #include "framework/pvd.hpp"
 #include "framework/registry.hpp"
+#include "framework/output_file.hpp"
 
 namespace tidesurf {
 
@@ -46,8 +47,13 @@ void write_surface_vtp(const std::string& path, const BodyModel& body, const std
   writer->SetInputData(poly);
   writer->SetDataModeToAppended();
   writer->SetCompressorTypeToZLib();
-  if (writer->Write() != 1) throw RunError("VTK could not write " + path + " (is the folder writable?)");
-  std::filesystem::rename(tmp, path);
+  if (writer->Write() != 1 || writer->GetErrorCode() != 0) {
+    std::filesystem::path t(tmp);
+    std::error_code ec;
+    std::filesystem::remove(t, ec);
+    throw RunError("VTK could not write " + path + " (folder not writable, disk full or a file-size limit?)");
+  }
+  rename_into_place(tmp, path);
 }
 
 ComponentInfo VtkSurfaceWriter::info() {
@@ -70,6 +76,12 @@ ComponentInfo VtkSurfaceWriter::info() {
 VtkSurfaceWriter::VtkSurfaceWriter(const Parameters& params, const RunContext& ctx) : Component(params, ctx) {
   series_ = params.boolean("series");
   series_interval_ = params.real("series_interval");
+}
+
+std::vector<std::string> VtkSurfaceWriter::output_files() const {
+  std::vector<std::string> files{params_.string("file")};
+  if (series_) files.push_back("slopes.pvd");
+  return files;
 }
 
 void VtkSurfaceWriter::connect(Bus& bus) {

@@ -23,6 +23,7 @@ class VtkSurfaceWriter : public Component {
   void advance(double t_from, double t_to) override;
   void finalize() override;
   std::vector<std::string> summary() const override;
+  std::vector<std::string> output_files() const override;
 
  private:
   void write_step(double t);

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -32,8 +33,15 @@ inline Result run_command(const std::string& command) {
   return r;
 }
 
-/// The built tidesurf binary with arguments.
-inline Result run(const std::string& args) { return run_command(std::string(TIDESURF_BINARY) + " " + args); }
+/// The tidesurf binary under test: the one built with the tests, or $TIDESURF_TEST_BINARY (to
+/// replay these tests against another build, e.g. to see a new test fail on the old code).
+inline std::string binary() {
+  const char* other = std::getenv("TIDESURF_TEST_BINARY");
+  return other && *other ? other : TIDESURF_BINARY;
+}
+
+/// The tidesurf binary with arguments.
+inline Result run(const std::string& args) { return run_command(binary() + " " + args); }
 
 /// A fresh folder under the test temp dir.
 inline std::string temp_dir(const std::string& name) {

@@ -1,0 +1,142 @@
+// Issue 18, class 1: scenario parsing cannot crash or explode. Each input here crashed, grew past
+// several GB, or passed silently before the YAML limits (framework/yaml_guard.*), the sweep
+// validation and the thread cap.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "tests/integration/cli_helpers.hpp"
+
+using namespace tidesurf::testing_cli;
+using ::testing::HasSubstr;
+
+namespace {
+
+const std::string kBase =
+    "time: {start: -1 h, stop: 1 h, sync: 600 s}\n"
+    "components:\n"
+    "  earth:\n"
+    "    type: ephemeris.hyperbola\n"
+    "    v_inf: 5.8414 km/s\n"
+    "  out: {type: output.csv, channels: [earth.distance]}\n";
+
+// Ten levels of ten aliases each: 10^10 values when expanded, 300 bytes as text.
+std::string alias_bomb() {
+  std::string s = "{l0: &l0 [x, x, x, x, x, x, x, x, x, x]";
+  for (int i = 1; i < 10; ++i) {
+    std::string prev = "*l" + std::to_string(i - 1);
+    s += ", l" + std::to_string(i) + ": &l" + std::to_string(i) + " [";
+    for (int k = 0; k < 10; ++k) s += (k ? ", " : "") + prev;
+    s += "]";
+  }
+  return s + "}";
+}
+
+}  // namespace
+
+TEST(ReliabilityParsing, SelfReferencingAliasInSetIsExit2NotACrash) {
+  std::string dir = temp_dir("rel_alias_set");
+  std::string s = write(dir + "/s.yaml", kBase);
+  for (const char* cmd : {"validate", "run"}) {
+    Result r = run(std::string(cmd) + " " + s + " --out " + dir + "/out --set 'components.earth.v_inf=&a [*a]'");
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
+    EXPECT_THAT(r.output, HasSubstr("--set"));
+    EXPECT_THAT(r.output, HasSubstr("nests deeper than"));
+  }
+}
+
+TEST(ReliabilityParsing, AliasBombInSetIsExit2) {
+  std::string dir = temp_dir("rel_bomb_set");
+  std::string s = write(dir + "/s.yaml", kBase);
+  Result r = run("validate " + s + " --set 'components.earth.v_inf=" + alias_bomb() + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("expands to more than"));
+}
+
+TEST(ReliabilityParsing, AliasesInSweepCasesAreExit2AtTheirLine) {
+  std::string dir = temp_dir("rel_alias_sweep");
+  std::string self = write(dir + "/self.yaml", kBase + "sweep:\n  cases:\n    a: {components.earth.v_inf: &x [*x]}\n");
+  std::string bomb = write(dir + "/bomb.yaml", kBase + "sweep:\n  cases:\n    a: {components.earth.v_inf: " +
+                                                   alias_bomb() + "}\n");
+  for (const auto& s : {self, bomb})
+    for (const char* cmd : {"validate", "run"}) {
+      Result r = run(std::string(cmd) + " " + s + " --out " + dir + "/out");
+      EXPECT_EQ(r.exit_code, 2) << cmd << " " << s << ": " << r.output;
+      EXPECT_THAT(r.output, HasSubstr(s + ":9:")) << cmd;
+    }
+}
+
+TEST(ReliabilityParsing, DuplicateKeysAreExit2WithBothLines) {
+  std::string dir = temp_dir("rel_dup");
+  std::string s = write(dir + "/s.yaml", kBase + "time: {start: 0 h, stop: 1 h}\n");
+  Result r = run("validate " + s);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(s + ":7:"));
+  EXPECT_THAT(r.output, HasSubstr("duplicate key 'time': it is also at line 1"));
+  std::string v = write(dir + "/v.yaml", "time: {start: -1 h, stop: 1 h, sync: 600 s}\ncomponents:\n  earth:\n"
+                             "    type: ephemeris.hyperbola\n    v_inf: 5.8414 km/s\n    v_inf: 7 km/s\n"
+                             "  out: {type: output.csv, channels: [earth.distance]}\n");
+  r = run("validate " + v);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(v + ":6:"));
+  EXPECT_THAT(r.output, HasSubstr("duplicate key 'v_inf': it is also at line 5"));
+}
+
+TEST(ReliabilityParsing, DeepNestingAndHugeFilesAreExit2) {
+  std::string dir = temp_dir("rel_deep");
+  std::string deep = write(dir + "/deep.yaml", kBase + "x: " + std::string(10000, '[') + std::string(10000, ']') + "\n");
+  Result r = run("validate " + deep);
+  EXPECT_EQ(r.exit_code, 2) << r.output.substr(0, 500);
+  EXPECT_THAT(r.output, HasSubstr("nests brackets deeper than 64 levels"));
+  r = run("validate " + deep + " --set 'x=" + std::string(5000, '[') + "'");
+  EXPECT_EQ(r.exit_code, 2) << r.output.substr(0, 500);
+  std::string huge = write(dir + "/huge.yaml", kBase + "# " + std::string(5u << 20, 'x') + "\n");
+  r = run("validate " + huge);
+  EXPECT_EQ(r.exit_code, 2) << r.output.substr(0, 500);
+  EXPECT_THAT(r.output, HasSubstr("bytes, more than the 4194304"));
+}
+
+TEST(ReliabilityParsing, ValidateChecksEverySweepCaseAtItsLine) {
+  std::string dir = temp_dir("rel_sweep_validate");
+  std::string s = write(dir + "/s.yaml", kBase + "sweep:\n  cases:\n    good: {components.earth.v_inf: 6 km/s}\n"
+                                                 "    bad: {components.earth.v_inf: 6 km}\n");
+  Result r = run("validate " + s);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(s + ":10:"));
+  EXPECT_THAT(r.output, HasSubstr("components.earth.v_inf"));
+  EXPECT_THAT(r.output, HasSubstr("is a length but"));
+  // The run refuses before the first case runs.
+  r = run("run " + s + " --out " + dir + "/out");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(s + ":10:"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/out/good/out.csv")) << "no case may run before all are valid";
+  std::string v = write(dir + "/v.yaml", kBase + "sweep:\n  key: components.earth.v_inf\n  values: [6 km/s, 7 kg]\n");
+  r = run("validate " + v);
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr(v + ":9:"));
+  std::string ok = write(dir + "/ok.yaml", kBase + "sweep:\n  key: components.earth.v_inf\n  values: [6 km/s, 7 km/s]\n");
+  r = run("validate " + ok);
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("sweep: 2 cases, each valid"));
+}
+
+TEST(ReliabilityParsing, ThreadCountsAreCappedWithAClearMessage) {
+  std::string dir = temp_dir("rel_threads");
+  std::string s = write(dir + "/s.yaml", kBase);
+  for (const char* cmd : {"validate", "run"}) {
+    Result r = run(std::string(cmd) + " " + s + " --out " + dir + "/out --set run.threads=100000");
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
+    EXPECT_THAT(r.output, HasSubstr("run.threads = 100000 is more than 8 x the"));
+  }
+  Result r = run("validate " + s + " --set run.threads=2");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
+
+TEST(ReliabilityParsing, ScenarioNameCannotLeaveTheOutputFolder) {
+  std::string dir = temp_dir("rel_name");
+  std::string s = write(dir + "/s.yaml", kBase);
+  Result r = run("validate " + s + " --set scenario.name=../../x");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("must be a plain name"));
+}
