@@ -2,7 +2,9 @@
 #include "components/body/mesh_check.hpp"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/boost/graph/helpers.h>
 
@@ -218,6 +220,7 @@ std::string MeshCheckReport::summary() const {
     << euler_characteristic << ", signed volume " << signed_volume << " m^3";
   if (duplicate_vertices > 0)
     s << ", " << duplicate_vertices << " duplicated vertices " << (welded ? "welded" : "found");
+  if (pieces > 1) s << ", " << pieces << " separate pieces";
   if (unreferenced_vertices > 0)
     s << ", " << unreferenced_vertices << " unreferenced vertices"
       << (welded ? " dropped" : "");
@@ -250,6 +253,26 @@ MeshCheckReport check_mesh(TriangleMesh& mesh, const MeshCheckOptions& options) 
   }
   if (!CGAL::is_closed(sm))
     throw MeshError(mesh.source + ": CGAL reports the mesh is not closed");
+  // Two closed pieces pass every local check above; together they are not one body unless the
+  // user says so, and overlapping ones count the shared volume twice.
+  {
+    auto piece = sm.add_property_map<SurfaceMesh::Face_index, std::size_t>("f:piece", 0).first;
+    r.pieces = static_cast<int>(CGAL::Polygon_mesh_processing::connected_components(sm, piece));
+    if (r.pieces > 1 && !options.allow_pieces)
+      throw MeshError(mesh.source + ": the mesh has " + std::to_string(r.pieces) +
+                      " separate closed pieces; a body is one piece (their volumes and masses would add up). "
+                      "Set allow_pieces: true in body.shape if you mean several pieces");
+  }
+  if (!options.allow_self_intersection) {
+    std::vector<std::pair<SurfaceMesh::Face_index, SurfaceMesh::Face_index>> crossing;
+    CGAL::Polygon_mesh_processing::self_intersections(sm, std::back_inserter(crossing));
+    if (!crossing.empty())
+      throw MeshError(mesh.source + ": " + mesh.describe_facet(static_cast<int>(crossing.front().first)) +
+                      " intersects " + mesh.describe_facet(static_cast<int>(crossing.front().second)) + "; " +
+                      std::to_string(crossing.size()) +
+                      " intersecting facet pairs in all (overlapping pieces count their shared volume twice). "
+                      "Fix the mesh, or set allow_self_intersection: true in body.shape");
+  }
   r.signed_volume = CGAL::Polygon_mesh_processing::volume(sm);
   if (!(r.signed_volume > 0.0))
     throw MeshError(mesh.source + ": mesh is oriented inward (signed volume " +

@@ -15,6 +15,10 @@ struct MeshCheckOptions {
   /// Weld vertices with identical coordinates (remapping facets, facet order kept) and drop the
   /// vertices no facet uses, instead of rejecting the mesh.
   bool weld_duplicates = false;
+  /// Accept facets that cross other facets (the volume and inertia are then not a solid's).
+  bool allow_self_intersection = false;
+  /// Accept several separate closed pieces (their volumes and masses add up).
+  bool allow_pieces = false;
 };
 
 struct MeshCheckReport {
@@ -25,6 +29,7 @@ struct MeshCheckReport {
   int duplicate_vertices = 0;     ///< vertices equal to an earlier one (as read)
   int unreferenced_vertices = 0;  ///< vertices no facet uses (as read; dropped when welding)
   bool welded = false;
+  int pieces = 1;                 ///< connected components (facets joined by shared edges)
   double signed_volume = 0.0;     ///< m^3 (CGAL), > 0 for an outward mesh
   std::string summary() const;
 };

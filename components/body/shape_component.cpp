@@ -18,7 +18,7 @@ ComponentInfo ShapeComponent::info() {
   i.description =
       "Reads Wavefront OBJ (`v`/`f`) or PDS-style tables (`v`/`f` lines, or counts then coordinates then facets; "
       "0- or 1-based indices detected and reported). CGAL checks the mesh: closed, manifold, consistently and "
-      "outwardly oriented, no degenerate facets; duplicate vertices are rejected unless `weld: true`. Volume, "
+      "outwardly oriented, no degenerate facets, one piece, no facets crossing; duplicate vertices are rejected unless `weld: true`. Volume, "
       "centre of mass and inertia come from signed tetrahedra; the mesh is moved into the principal-axis body "
       "frame (x smallest moment, z largest). Facets keep the file's order everywhere. Writes DIR/body.json.";
   auto& p = i.parameters;
@@ -26,6 +26,11 @@ ComponentInfo ShapeComponent::info() {
   p.real("unit", "m", "1 km", "Length unit of the file's coordinates (PDS and OBJ asteroid shapes are in km).").above(0);
   p.real("density", "kg/m^3", "2000 kg/m^3", "Uniform bulk density of the body.").above(0);
   p.boolean("weld", "false", "Merge duplicate vertices (same coordinates) instead of rejecting the mesh.");
+  p.boolean("allow_pieces", "false",
+            "Accept a mesh of several separate closed pieces (their volumes and masses add up) instead of rejecting it.");
+  p.boolean("allow_self_intersection", "false",
+            "Accept facets that cross other facets instead of rejecting the mesh (volume and inertia are then not "
+            "a solid's).");
   p.choice("index_base", {"auto", "0", "1"}, "auto", "Facet index base of the file (auto: detected and reported).");
   i.outputs = {{"body.model", "BodyModel", "-",
                 "Mesh in the body frame, mass, inertia (body frame), facet centroids, outward normals, areas", false, {}}};
@@ -47,6 +52,8 @@ void ShapeComponent::initialize(double) {
   read.index_base = base == "auto" ? -1 : std::stoi(base);
   MeshCheckOptions check;
   check.weld_duplicates = params_.boolean("weld");
+  check.allow_pieces = params_.boolean("allow_pieces");
+  check.allow_self_intersection = params_.boolean("allow_self_intersection");
   try {
     TriangleMesh mesh = read_mesh(params_.string("file"), read);
     MeshCheckReport report = check_mesh(mesh, check);

@@ -103,3 +103,44 @@ TEST(ReliabilityMeshes, MessagesNameTheRealKeyAndTheRealProblem) {
   EXPECT_THAT(r.output, HasSubstr("weld: true"));
   EXPECT_THAT(r.output, ::testing::Not(HasSubstr("weld_duplicates")));
 }
+
+namespace {
+// The cube [-1, 1]^3 m shifted by (dx, 0, 0), as OBJ lines with vertex numbers from `first`.
+std::string cube_obj(double dx, int first) {
+  std::string s;
+  const int c[8][3] = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}};
+  for (const auto& v : c) s += "v " + std::to_string(v[0] + dx) + " " + std::to_string(v[1]) + " " + std::to_string(v[2]) + "\n";
+  const int f[12][3] = {{1, 3, 2}, {1, 4, 3}, {5, 6, 7}, {5, 7, 8}, {1, 2, 6}, {1, 6, 5},
+                        {2, 3, 7}, {2, 7, 6}, {3, 4, 8}, {3, 8, 7}, {4, 1, 5}, {4, 5, 8}};
+  for (const auto& t : f)
+    s += "f " + std::to_string(t[0] + first - 1) + " " + std::to_string(t[1] + first - 1) + " " +
+         std::to_string(t[2] + first - 1) + "\n";
+  return s;
+}
+}  // namespace
+
+TEST(ReliabilityMeshes, SeveralPiecesAndSelfIntersectionAreErrorsUnlessAllowed) {
+  std::string dir = temp_dir("rel_mesh_pieces");
+  write(dir + "/apart.obj", cube_obj(0, 1) + cube_obj(5, 9));    // two disjoint cubes
+  write(dir + "/overlap.obj", cube_obj(0, 1) + cube_obj(1, 9));  // two cubes sharing half their volume
+  auto scenario = [&](const std::string& file, const std::string& extra) {
+    return write(dir + "/s.yaml", "time: {start: 0 s, stop: 0 s}\ncomponents:\n"
+                                  "  shape: {type: body.shape, file: " + file + ", unit: 1 m, density: 1 kg/m^3" + extra + "}\n"
+                                  "  gravity: {type: gravity.point_mass}\n"
+                                  "  spin: {type: spin.uniform, period: 1e6 h}\n"
+                                  "  surface: {type: surface.acceleration}\n"
+                                  "  table: {type: output.facets_csv}\n");
+  };
+  Result r = run("run " + scenario("apart.obj", "") + " --out " + dir + "/a");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("2 separate closed pieces"));
+  EXPECT_THAT(r.output, HasSubstr("allow_pieces: true"));
+  r = run("run " + scenario("apart.obj", ", allow_pieces: true") + " --out " + dir + "/b");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  r = run("run " + scenario("overlap.obj", ", allow_pieces: true") + " --out " + dir + "/c");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("intersecting facet pairs"));
+  EXPECT_THAT(r.output, HasSubstr("allow_self_intersection: true"));
+  r = run("run " + scenario("overlap.obj", ", allow_pieces: true, allow_self_intersection: true") + " --out " + dir + "/d");
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+}
