@@ -12,6 +12,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(TIDESURF_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(TIDESURF_BUILD_BENCH "Build Google Benchmark programs in bench/" ON)
+option(TIDESURF_FUZZ "Also build libFuzzer binaries of tests/fuzz (clang; configure with -fsanitize=fuzzer-no-link,address,undefined)" OFF)
 # Code for this machine's instruction set (AVX2/AVX-512 where present): the DEM force loop runs
 # about 1.15x faster than with the generic x86-64 baseline (docs/performance.md). Fused
 # multiply-adds stay off (-ffp-contract=off; g++ would fuse by default once FMA is available):

@@ -240,7 +240,7 @@ void Scenario::build(Scenario& scenario, const YAML::Node& root_node, const std:
     node.name = it->first.as<std::string>();
     std::string prefix = "components." + node.name;
     node.where = location_of(it->first, file, prefix);
-    const YAML::Node& body = it->second;
+    const YAML::Node body = it->second;  // a copy: it->second is a member of a temporary
     if (!body.IsMap()) throw InputError(node.where, "a component is a map with at least a 'type:' key");
     YAML::Node type_node = body["type"];
     if (!type_node) throw InputError(node.where, "missing 'type:'; known types: " + join(reg.types()));

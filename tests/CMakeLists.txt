@@ -48,3 +48,28 @@ endforeach()
 
 # Checks of examples/, the Python module and the installed package (shell and Python drivers).
 add_subdirectory(ecosystem)
+
+# Fuzz harnesses (tests/fuzz): one ordinary program replays each committed corpus as a ctest
+# test on every build; with -DTIDESURF_FUZZ=ON and clang each harness is also a libFuzzer
+# binary (bench/fuzz.md has the long-run command).
+set(_fuzz_harnesses scenario mesh table tape bed)
+set(_fuzz_links ${TIDESURF_COMPONENT_LIBS} tidesurf_framework SUNDIALS::cvode CGAL::CGAL ${VTK_LIBRARIES})
+set(_fuzz_sources)
+foreach(h IN LISTS _fuzz_harnesses)
+  list(APPEND _fuzz_sources ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${h}.cpp)
+endforeach()
+add_executable(fuzz_replay ${_fuzz_sources} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/replay_main.cpp
+               ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/make_seeds.cpp)
+target_compile_definitions(fuzz_replay PRIVATE TIDESURF_FUZZ_REPLAY)
+target_link_libraries(fuzz_replay PRIVATE ${_fuzz_links})
+vtk_module_autoinit(TARGETS fuzz_replay MODULES ${VTK_LIBRARIES})
+foreach(h IN LISTS _fuzz_harnesses)
+  add_test(NAME FuzzReplay.${h} COMMAND fuzz_replay ${h} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/corpus/${h})
+  set_tests_properties(FuzzReplay.${h} PROPERTIES ENVIRONMENT "TIDESURF_QUIET=1")
+  if(TIDESURF_FUZZ)
+    add_executable(fuzz_${h} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/fuzz_${h}.cpp)
+    target_link_options(fuzz_${h} PRIVATE -fsanitize=fuzzer)
+    target_link_libraries(fuzz_${h} PRIVATE ${_fuzz_links})
+    vtk_module_autoinit(TARGETS fuzz_${h} MODULES ${VTK_LIBRARIES})
+  endif()
+endforeach()

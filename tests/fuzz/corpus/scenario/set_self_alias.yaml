@@ -1,0 +1,5 @@
+--set components.earth.v_inf=&a [*a]
+time: {start: -1 h, stop: 1 h, sync: 600 s}
+components:
+  earth: {type: ephemeris.hyperbola}
+  out: {type: output.csv, channels: [earth.distance]}

@@ -1,0 +1,16 @@
+// Fuzz harness: the ephemeris vector-table readers (JPL Horizons text and CSV, chosen by the
+// content). Bad input must end in EphemerisError naming file and line.
+#include "components/ephemeris/vector_table.hpp"
+#include "tests/fuzz/fuzz_common.hpp"
+
+TIDESURF_FUZZ_TARGET(table) {
+  using namespace tidesurf;
+  const bool csv = size > 0 && data[0] != '*' && data[0] != 'J';
+  std::string path = fuzz::as_file(data, size, csv ? ".csv" : ".txt");
+  try {
+    VectorTable t = VectorTable::load(path, 0.0);
+    (void)t;
+  } catch (const EphemerisError&) {
+  }
+  return 0;
+}
