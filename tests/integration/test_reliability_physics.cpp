@@ -16,26 +16,21 @@ const std::string kBase =
     "  out: {type: output.csv, channels: [earth.distance]}\n";
 }  // namespace
 
-TEST(ReliabilityPhysics, APerigeeInsideTheEarthIsExit2) {
-  std::string dir = temp_dir("rel_perigee");
+TEST(ReliabilityPhysics, APerigeeInsideTheEarthAndSpeedsAboveLightAreExit2) {
+  std::string dir = temp_dir("rel_physics");
   std::string s = write(dir + "/s.yaml", kBase);
-  Result r = run("validate " + s + " --set 'components.earth.perigee_radius=1 km'");
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("is inside the planet"));
-  EXPECT_THAT(r.output, HasSubstr("components.earth.perigee_radius"));
-  r = run("validate " + s + " --set 'components.earth.perigee_radius=6400 km'");
-  EXPECT_EQ(r.exit_code, 0) << r.output;
-}
-
-TEST(ReliabilityPhysics, SpeedsAboveLightAreExit2) {
-  std::string dir = temp_dir("rel_light");
-  std::string s = write(dir + "/s.yaml", kBase);
-  Result r = run("validate " + s + " --set 'components.earth.v_inf=400000 km/s'");
-  EXPECT_EQ(r.exit_code, 2) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("not below the speed of light"));
-  EXPECT_THAT(r.output, HasSubstr("components.earth.v_inf"));
-  r = run("validate " + s + " --set 'components.earth.v_inf=100 km/s'");
-  EXPECT_EQ(r.exit_code, 0) << r.output;
+  struct Case {
+    std::string bad, good, message, key;
+  };
+  for (const auto& c : {Case{"perigee_radius=1 km", "perigee_radius=6400 km", "is inside the planet", "perigee_radius"},
+                        Case{"v_inf=400000 km/s", "v_inf=100 km/s", "not below the speed of light", "v_inf"}}) {
+    Result r = run("validate " + s + " --set 'components.earth." + c.bad + "'");
+    EXPECT_EQ(r.exit_code, 2) << r.output;
+    EXPECT_THAT(r.output, HasSubstr(c.message));
+    EXPECT_THAT(r.output, HasSubstr("components.earth." + c.key));
+    r = run("validate " + s + " --set 'components.earth." + c.good + "'");
+    EXPECT_EQ(r.exit_code, 0) << r.output;
+  }
 }
 
 // Issue 18, class 7: a finished sweep case is skipped only if its input files are byte-identical.
