@@ -9,6 +9,8 @@
 //     floor=flat|rough [flat]   rough: the grains whose centre is below R_max are frozen
 //     prep=poured|carved [poured]   pile=<grains of the rubble pile, carved only> [11000]
 //     rate=<deg/h> [10] (the seed's 4 h to a 40 deg slope)   max=<deg> [50]
+//     start=<deg> [0]  tilt to this slope at fast=<deg/h> [60] first, then at rate: skips
+//       the quiet start of the tilt (nothing moves below ~25 deg), measured in docs/dem.md
 //     threshold=<R> [0.5]   out=<csv to append the result row to> []
 //     cache=<folder for built beds> [out/failure_angle_beds]
 //
@@ -39,7 +41,7 @@ std::map<std::string, std::string> parse_args(int argc, char** argv) {
       {"contact", "seed_table"}, {"box", "4"},   {"count", "1785"}, {"seed", "1"},
       {"g", "1e-4"},             {"floor", "flat"}, {"rate", "10"},  {"max", "50"},
       {"threshold", "0.5"},      {"out", ""},    {"cache", "out/failure_angle_beds"},
-      {"prep", "poured"},        {"pile", "11000"}};
+      {"prep", "poured"},        {"pile", "11000"}, {"start", "0"}, {"fast", "60"}};
   for (int i = 1; i < argc; ++i) {
     const std::string s = argv[i];
     const auto eq = s.find('=');
@@ -80,6 +82,20 @@ int main(int argc, char** argv) {
   const auto seed = static_cast<std::uint64_t>(number(a, "seed"));
   const double g = number(a, "g"), rate = number(a, "rate") * constants::pi / 180.0 / 3600.0;
   const double max_rad = number(a, "max") * constants::pi / 180.0;
+  const double start_rad = number(a, "start") * constants::pi / 180.0;
+  const double fast = number(a, "fast") * constants::pi / 180.0 / 3600.0;
+  if (!(rate > 0) || !(fast > 0) || start_rad < 0 || start_rad >= max_rad) {
+    std::fprintf(stderr, "failure_angle: need rate > 0, fast > 0 and 0 <= start < max\n");
+    return 2;
+  }
+  // Tilt angle at time t and its inverse: fast up to start_rad, then the seed's rate.
+  const double t_start = start_rad / fast;
+  const auto tilt_at = [=](double t) {
+    return std::min(t <= t_start ? fast * t : start_rad + rate * (t - t_start), max_rad);
+  };
+  const auto time_of = [=](double th) {
+    return th <= start_rad ? th / fast : t_start + (th - start_rad) / rate;
+  };
   const double threshold = number(a, "threshold");
   const bool rough = a.at("floor") == "rough";
   if (!rough && a.at("floor") != "flat") {
@@ -136,7 +152,7 @@ int main(int argc, char** argv) {
   s.reset_clock(0.0);
   s.mark_reference();
   s.set_acceleration([=](double t) {
-    const double th = std::min(rate * t, max_rad);
+    const double th = tilt_at(t);
     return Vec3(g * std::sin(th), 0.0, -g * std::cos(th));
   });
   double M = 0;
@@ -152,7 +168,7 @@ int main(int argc, char** argv) {
   std::string stopped;
   try {
     for (double th = step_rad; th <= max_rad + 1e-12; th += step_rad) {
-      s.advance_to(th / rate);
+      s.advance_to(time_of(th));
       std::size_t moved = 0;
       for (std::size_t i = 0; i < s.size(); ++i)
         if (!s.particles().frozen[i] && s.displacement(i).norm() > threshold * s.radius(i)) ++moved;
@@ -177,13 +193,13 @@ int main(int argc, char** argv) {
     std::ofstream o(a.at("out"), std::ios::app);
     if (fresh)
       o << "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,"
-           "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep\n";
+           "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg\n";
     char row[512];
-    std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d,%s\n",
+    std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d,%s,%.3g\n",
                   a.at("contact").c_str(), p.Lx, s.size(), a.at("floor").c_str(),
                   static_cast<unsigned long long>(seed), g, number(a, "rate"), bed.depth,
                   bed.porosity, bed.coordination, s.k_n(), s.dt(), crossed[0], crossed[1],
-                  crossed[2], wall, stopped.empty() ? 0 : 1, a.at("prep").c_str());
+                  crossed[2], wall, stopped.empty() ? 0 : 1, a.at("prep").c_str(), number(a, "start"));
     o << row;
   }
   return 0;

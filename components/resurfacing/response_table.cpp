@@ -131,6 +131,31 @@ std::vector<std::string> differing_parameters(const Json& table_dem,
   return out;
 }
 
+void check_patch_store(const std::string& store, const std::vector<std::pair<std::string, std::string>>& dem,
+                       bool claim) {
+  const std::string json = store + "/store.json";
+  const std::string want = dem_digest(dem);
+  if (fs::exists(json)) {
+    const Json j = read_json_file(json);
+    const std::string have = j.value("dem_digest", std::string());
+    if (have == want) return;
+    std::string list;
+    for (const auto& d : differing_parameters(j.value("dem_parameters_si", Json::object()), dem))
+      list += (list.empty() ? "" : "; ") + d;
+    throw RunError("patch store " + store + " keeps patches of DEM digest " + have + ", this scenario's DEM "
+                   "parameters give " + want + " (" + (list.empty() ? std::string("none differ by name") : list) +
+                   "): name another patch_store folder for these parameters");
+  }
+  if (!claim) return;
+  Json j = Json::object();
+  j["what"] = "finished DEM patches of one response table, <orientation>/patch_<facet>/{result.json,moved.csv}";
+  j["dem_digest"] = want;
+  Json& si = j["dem_parameters_si"] = Json::object();
+  for (const auto& [k, v] : dem) si[k] = v;
+  fs::create_directories(store);
+  write_file_atomic(json, json_text(j));
+}
+
 bool response_table_exists(const std::string& dir) { return fs::exists(dir + "/response.json"); }
 
 ResponseTable load_response_table(const std::string& where, const std::vector<std::pair<std::string, std::string>>& dem) {

@@ -52,6 +52,12 @@ std::string dem_digest(const std::vector<std::pair<std::string, std::string>>& d
 /// one side only counts as differing), each as "key (table X, scenario Y)".
 std::vector<std::string> differing_parameters(const Json& table_dem, const std::vector<std::pair<std::string, std::string>>& dem);
 
+/// A patch store (study.resurfacing's patch_store) belongs to one set of DEM parameters, named
+/// in its store.json. Throws RunError naming the differing parameters when `store` was made for
+/// others; writes store.json when the folder has none (`claim`).
+void check_patch_store(const std::string& store, const std::vector<std::pair<std::string, std::string>>& dem,
+                       bool claim);
+
 struct ResponseTable {
   std::string dir;                ///< the folder holding patches.csv, bins.csv, response.json
   std::string digest;

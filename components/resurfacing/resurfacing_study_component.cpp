@@ -88,7 +88,24 @@ struct StudySettings {
   int threads = 1;
   std::size_t replicates = 2000;
   double threshold_pct = 3.0;
+  std::string patch_store;  ///< folder of finished patch results kept beside the run folder ("" : none)
 };
+
+// The small files of a finished unit that the patch store keeps (no beds, dumps or snapshots).
+const char* kStoredFiles[] = {"result.json", "moved.csv"};
+
+/// Copy a finished unit's small files into the store, result.json last (its presence means
+/// finished, as in the run folder).
+void store_patch(const std::string& unit_dir, const std::string& store_dir) {
+  fs::create_directories(store_dir);
+  for (int k = 1; k >= 0; --k) {
+    const std::string from = unit_dir + "/" + kStoredFiles[k];
+    if (!fs::exists(from)) continue;
+    std::ifstream in(from, std::ios::binary);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    write_file_atomic(store_dir + "/" + kStoredFiles[k], text);
+  }
+}
 
 StudySettings settings_of(const Parameters& p) {
   StudySettings s;
@@ -99,6 +116,7 @@ StudySettings settings_of(const Parameters& p) {
   s.threads = static_cast<int>(p.integer("unit_threads"));
   if (s.threads <= 0) s.threads = std::max(1, omp_get_max_threads());
   s.replicates = static_cast<std::size_t>(p.integer("bootstrap"));
+  if (p.has("patch_store")) s.patch_store = p.string("patch_store");
   return s;
 }
 
@@ -170,6 +188,7 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
   so.seed = set.seed;
   PatchSampler sampler(pool, so);
 
+  if (!set.patch_store.empty()) check_patch_store(set.patch_store, dem, ctx.rank == 0);
   fs::create_directories(dir + "/units");
   dem::PatchProtocol protocol = patch_protocol_from(params, dir);
   protocol.threads = 1;  // units are the parallel grain here; results do not depend on it
@@ -206,10 +225,16 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
     }
     std::vector<std::string> keys(units.size());
     for (std::size_t u = 0; u < units.size(); ++u) keys[u] = unit_key(spec_of(units[u]), history.at(units[u]));
+    // A unit is finished when the store or the run folder holds its result for these inputs.
+    auto store_of = [&](std::size_t k) { return set.patch_store + "/" + cases[where[k].case_index].name; };
+    auto result_of = [&](std::size_t u, PatchUnitResult* res) {
+      const PatchUnitSpec spec = spec_of(units[u]);
+      return (!set.patch_store.empty() && read_patch_result(store_of(units[u]), spec.facet, keys[u], res)) ||
+             read_patch_result(spec.out_dir, spec.facet, keys[u], res);
+    };
     auto finished = [&](std::size_t u) {
       PatchUnitResult done;
-      const PatchUnitSpec spec = spec_of(units[u]);
-      return read_patch_result(spec.out_dir, spec.facet, keys[u], &done);
+      return result_of(u, &done);
     };
     // With shared tilted beds, the first unit of each group runs before the others of it.
     std::vector<Vec3> a0(units.size());
@@ -233,7 +258,13 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
           std::to_string(std::max(1, std::min<int>(set.threads, static_cast<int>(std::max<std::size_t>(todo, 1))))) + " threads");
       const WorkUnitsReport rep = run_work_units(
           batch.size(), [&](std::size_t i) { return finished(batch[i]); },
-          [&](std::size_t i) { run_patch_unit(spec_of(units[batch[i]]), history.at(units[batch[i]])); },
+          [&](std::size_t i) {
+            const std::size_t k = units[batch[i]];
+            const PatchUnitSpec spec = spec_of(k);
+            run_patch_unit(spec, history.at(k));
+            if (!set.patch_store.empty())
+              store_patch(patch_dir(spec.out_dir, spec.facet), patch_dir(store_of(k), spec.facet));
+          },
           [&](std::size_t i) {
             const PoolEntry& e = where[units[batch[i]]];
             return "patch " + cases[e.case_index].name + "/" + std::to_string(e.facet);
@@ -248,7 +279,7 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
     for (std::size_t u = 0; u < units.size(); ++u) {
       const PatchUnitSpec spec = spec_of(units[u]);
       PatchUnitResult res;
-      if (!read_patch_result(spec.out_dir, spec.facet, keys[u], &res))
+      if (!result_of(u, &res))
         throw RunError("study: patch " + spec.out_dir + "/patch_" + std::to_string(spec.facet) +
                        " has no result (did a rank fail?); rerun to finish it");
       const PoolEntry& e = where[units[u]];
@@ -452,6 +483,12 @@ ComponentInfo ResurfacingStudy::info() {
   p.path("response_table", "", "An existing response table (its folder or response.json) to use instead of computing "
          "one; refused when its DEM digest is not this scenario's.").optional_value().existing();
   p.integer("bootstrap", "2000", "Bootstrap replicates of the 95 % intervals.").range(100, 1e6);
+  p.path("patch_store", "", "A folder that keeps every finished patch's small files (result.json, moved.csv: no "
+         "beds or dumps) under <orientation>/patch_<facet>/ (the orientation is the sweep case; a run without a sweep "
+         "is named by its run folder), meant to be committed: a patch found there for the same inputs is not "
+         "recomputed, so a table can be built across sessions (data/response/apophis_2029). A store belongs to one "
+         "set of DEM parameters (its store.json); another is refused.")
+      .optional_value();
   declare_patch_parameters(p);
   i.inputs = {
       {"body.model", "BodyModel", "-", "Facet areas and normals", false, {}},
@@ -476,6 +513,13 @@ ResurfacingStudy::ResurfacingStudy(const Parameters& params, const RunContext& c
       load_response_table(params.string("response_table"), dem_parameters(params));
     } catch (const RunError& e) {
       params.fail("response_table", e.what());
+    }
+  }
+  if (params.has("patch_store")) {
+    try {
+      check_patch_store(params.string("patch_store"), dem_parameters(params), false);
+    } catch (const RunError& e) {
+      params.fail("patch_store", e.what());
     }
   }
 }

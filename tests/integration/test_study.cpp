@@ -203,3 +203,42 @@ TEST(Study, KilledMidwayResumesRecomputingOnlyUnfinishedUnits) {
   EXPECT_EQ(read(out + "/response/bins.csv"), read(dir + "/whole/response/bins.csv"));
   EXPECT_EQ(without_wall_time(out + "/response/patches.csv"), without_wall_time(dir + "/whole/response/patches.csv"));
 }
+
+TEST(Study, PatchStoreKeepsFinishedPatchesForARunInAnotherFolder) {
+  const std::string dir = temp_dir("study_store");
+  const std::string scenario =
+      write(dir + "/stored.yaml", study_yaml(dir, "    patches: 3\n    patch_store: " + dir + "/store\n", true));
+  Result r = run("run " + scenario + " --out " + dir + "/first");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("3 patches, 3 computed in this run"));
+  // The store holds each patch's small files (under its orientation, the sweep case) and its
+  // own store.json, nothing else.
+  std::set<std::string> keys, names;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir + "/store"))
+    if (e.is_regular_file()) {
+      names.insert(e.path().filename().string());
+      if (e.path().filename() == "result.json")
+        keys.insert(tidesurf::read_json_file(e.path().string()).at("inputs_key").get<std::string>());
+    }
+  EXPECT_EQ(names, (std::set<std::string>{"result.json", "moved.csv", "store.json"}));
+  std::set<std::string> table_keys;
+  for (const auto& p : tidesurf::read_patches_csv(dir + "/first/response/patches.csv")) table_keys.insert(p.unit_key);
+  ASSERT_EQ(table_keys.size(), 3u);
+  EXPECT_EQ(keys, table_keys);
+
+  // A run into a fresh folder (a new session: out/ is gone) computes nothing and gives the same table.
+  r = run("run " + scenario + " --out " + dir + "/second");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("round 0: 3 patches, 3 finished earlier or on other ranks, 0 to run here"));
+  EXPECT_THAT(r.output, HasSubstr("3 patches, 0 computed in this run"));
+  EXPECT_EQ(read(dir + "/second/response/bins.csv"), read(dir + "/first/response/bins.csv"));
+  EXPECT_EQ(without_wall_time(dir + "/second/response/patches.csv"),
+            without_wall_time(dir + "/first/response/patches.csv"));
+
+  // The store belongs to one set of DEM parameters: another is refused before any work, naming it.
+  r = run("run " + scenario + " --out " + dir + "/third --set components.study.mu_s=0.7");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("patch_store"));
+  EXPECT_THAT(r.output, HasSubstr("mu_s (table"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/third/response/units"));
+}
