@@ -64,6 +64,10 @@ target_include_directories(tidesurf_framework PUBLIC ${CMAKE_SOURCE_DIR})
 # Only the runner (manifest, version string) sees the revision, so a new commit recompiles one file.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/framework/runner.cpp PROPERTIES COMPILE_DEFINITIONS
   "TIDESURF_VERSION=\"${PROJECT_VERSION}\";TIDESURF_GIT_REVISION=\"${TIDESURF_GIT_REVISION}\"")
+# The plotting scripts are found in the source tree by its absolute path (__FILE__ is relative
+# under ccache's base_dir or -ffile-prefix-map).
+set_source_files_properties(${CMAKE_SOURCE_DIR}/components/output/plot_script.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TIDESURF_SOURCE_ROOT=\"${CMAKE_SOURCE_DIR}\"")
 target_include_directories(tidesurf_framework PRIVATE ${ERFA_INCLUDE_DIR})
 target_link_libraries(tidesurf_framework PUBLIC Eigen3::Eigen yaml-cpp OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
                       PRIVATE tidesurf_warnings ${ERFA_LIBRARY})

@@ -38,9 +38,8 @@ std::string find_plot_python(const std::string& preferred) {
 
 std::string plots_dir() {
   if (const char* dir = std::getenv("TIDESURF_PLOTS_DIR")) return dir;
-  // This file is components/output/plot_script.cpp of the source tree.
   namespace fs = std::filesystem;
-  return (fs::path(__FILE__).parent_path().parent_path().parent_path() / "scripts" / "plots").lexically_normal().string();
+  return (fs::path(TIDESURF_SOURCE_ROOT) / "scripts" / "plots").lexically_normal().string();
 }
 
 std::string run_plot_script(const std::string& script, const std::vector<std::string>& args, const std::string& log_file,
