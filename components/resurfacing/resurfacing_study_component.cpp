@@ -239,7 +239,19 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
     // With shared tilted beds, the first unit of each group runs before the others of it.
     std::vector<Vec3> a0(units.size());
     for (std::size_t u = 0; u < units.size(); ++u) a0[u] = history.at(units[u]).a.front();
-    const std::vector<std::vector<std::size_t>> batches = tilted_bed_batches(protocol, a0);
+    std::vector<std::vector<std::size_t>> batches = tilted_bed_batches(protocol, a0);
+    // Run order (results do not depend on it; a table built over many sessions does): the first
+    // patch of every bin before any bin's second, steepest first, where the answer lives.
+    std::vector<std::size_t> rank_in_bin(units.size());
+    std::map<int, std::size_t> seen;
+    for (std::size_t u = 0; u < units.size(); ++u) rank_in_bin[u] = seen[sampler.bin_of(units[u])]++;
+    for (auto& batch : batches)
+      std::stable_sort(batch.begin(), batch.end(), [&](std::size_t a, std::size_t b) {
+        const PoolFacet &fa = pool[units[a]], &fb = pool[units[b]];
+        if (rank_in_bin[a] != rank_in_bin[b]) return rank_in_bin[a] < rank_in_bin[b];
+        if (fa.initial_slope_deg != fb.initial_slope_deg) return fa.initial_slope_deg > fb.initial_slope_deg;
+        return fa.slope_variation_deg > fb.slope_variation_deg;
+      });
     for (std::size_t b = 0; b < batches.size(); ++b) {
       const auto& batch = batches[b];
       WorkUnitsOptions wo;
