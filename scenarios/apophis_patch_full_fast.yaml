@@ -1,9 +1,10 @@
 # One DEM patch at the seed study's full size (7141 spheres, 8 x 8 m, 4 h tilt, 2 h settle, 6 h
 # encounter), made affordable by the measured shortcuts and a softer contact:
 #   - expected_speed 0.006 m/s: k_n 11 times lower and dt 3.3 times longer than
-#     apophis_patch_full.yaml (the overlap rule at 0.02 m/s). On reduced beds near failure
-#     (39.5-40.5 deg, beds at rest) it agreed with 0.02 m/s within a few grains on all four
-#     beds; 0.002 m/s (this scenario's value until 12-17, 10 times cheaper than 0.02) moved
+#     apophis_patch_full.yaml (the overlap rule at 0.02 m/s). On four reduced 300-grain beds
+#     near failure (39.5-40.5 deg) 0.006 m/s moved 0 grains where 0.02 m/s moved 0, 0, 2 and
+#     4: a comparison of beds that barely move, which does not validate it (issue 15 item 4
+#     measures it on beds that move grains, bench/validation); 0.002 m/s (this scenario's value until 12-17, 10 times cheaper than 0.02) moved
 #     fewer grains than the stiff contact on some beds and more on others (docs/dem.md
 #     "Contact stiffness"). For slopes near 40 deg the stiff apophis_patch_full.yaml is the
 #     reference.
@@ -11,8 +12,10 @@
 #     encounter 13.75-14.75 min (the skip integrated 14.6 % of it); a rerun that reused the
 #     tilted bed 13 min 00 s in all; facet 3880: 3 grains moved, 0.051 % resurfaced
 #     (docs/performance.md "One DEM patch").
-#   - quiescent_skip 1e-4 with rest_acceleration 2e-5 in the encounter: the setting whose moved
-#     counts matched full runs near failure (docs/dem.md "Shortcuts").
+#   - quiescent_skip 1e-4 with rest_acceleration 2e-5 in the encounter: on reduced 300-grain
+#     beds at 0.002 m/s its moved counts were 7/0/0 against the full runs' 5/0/0 (38 deg, 3
+#     seeds) and 2 against 2 (30 deg); at 0.02 m/s it moved 11 where the full run moved 2
+#     (docs/dem.md "Shortcuts"). Not validated at this contact on beds that move grains.
 #   - tilt_reuse 2 deg: a second facet of the same initial-slope bin starts from this one's
 #     tilted and settled bed (in cache_dir), so it costs the encounter only.
 # Wall times on the project machine are in docs/performance.md ("One DEM patch").
