@@ -273,7 +273,25 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
           [&](std::size_t i) {
             const std::size_t k = units[batch[i]];
             const PatchUnitSpec spec = spec_of(k);
-            run_patch_unit(spec, history.at(k));
+            // A full-size patch runs for most of an hour: say how far it is every 5 %.
+            dem::PatchCallbacks cb;
+            const std::string name = "patch " + cases[where[k].case_index].name + "/" + std::to_string(spec.facet);
+            const double wall_start = omp_get_wtime();
+            int reported = -1;
+            double first_fraction = -1;  // a patch resumed from its checkpoint starts part-way
+            if (!ctx.quiet)
+              cb.progress = [&](double fraction, const std::string& stage) {
+                if (first_fraction < 0) first_fraction = fraction;
+                const int step = static_cast<int>(fraction * 20.0);
+                if (step <= reported || fraction <= first_fraction) return;
+                reported = step;
+                const double wall = omp_get_wtime() - wall_start;
+                char line[200];
+                std::snprintf(line, sizeof line, "%s: %.0f %% (%s), %.1f min, ~%.0f min left", name.c_str(),
+                              100.0 * fraction, stage.c_str(), wall / 60.0, std::max(0.0, wall / (fraction - first_fraction) * (1.0 - fraction) / 60.0));
+                log(line);
+              };
+            run_patch_unit(spec, history.at(k), cb);
             if (!set.patch_store.empty())
               store_patch(patch_dir(spec.out_dir, spec.facet), patch_dir(store_of(k), spec.facet));
           },
