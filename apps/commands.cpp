@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -115,10 +116,23 @@ int command_run(const std::vector<std::string>& argv) {
 }
 
 int command_validate(const std::vector<std::string>& argv) {
-  Args a = parse_args(argv, {}, {});
+  Args a = parse_args(argv, {"ranks"}, {});
   std::string path = need_scenario(a, "validate");
+  // --ranks K: a study's cost estimate also gives the wall time on K ranks (one core each).
+  std::vector<int> cores;
+  if (a.flag("ranks")) {
+    const std::string v = a.option("ranks");
+    char* end = nullptr;
+    const long k = std::strtol(v.c_str(), &end, 10);
+    if (v.empty() || *end != '\0' || k < 1 || k > 10000000) {
+      SourceLocation loc;
+      loc.file = "command line";
+      throw InputError(loc, "--ranks takes a whole number of ranks >= 1 (got '" + v + "')");
+    }
+    cores.push_back(static_cast<int>(k));
+  }
   auto scenario = Scenario::load(path, a.load);
-  std::cout << scenario->plan();
+  std::cout << scenario->plan(cores);
   // A sweep is valid when every case is: each is loaded with its overrides, and a bad one is
   // reported at its line in the file.
   std::vector<SweepCase> cases = read_sweep(path, a.load.overrides);

@@ -78,6 +78,10 @@ class Component {
   /// Files this component writes, relative to the run folder; the scenario checks them when it
   /// is loaded (inside the folder, no two alike, none of the runner's own files).
   virtual std::vector<std::string> output_files() const { return {}; }
+  /// Lines `tidesurf validate` prints under this component: what running it will cost (a
+  /// study's units, beds, core-hours), with the wall time on each of `cores` cores. Known
+  /// after construction, nothing run; empty: nothing to add.
+  virtual std::vector<std::string> plan(const std::vector<int>& /*cores*/) const { return {}; }
   /// Lines for the end-of-run summary (e.g. "mean slope 12.3 deg").
   virtual std::vector<std::string> summary() const { return {}; }
   /// Named numbers of the run (e.g. {"global_resurfaced_pct", 1.1}); a sweep tables them

@@ -36,7 +36,9 @@ double Progress::elapsed_s() const {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
-void Progress::update(double fraction, const std::string& detail) {
+void Progress::update(double fraction, const std::string& detail) { update(fraction, detail, NAN); }
+
+void Progress::update(double fraction, const std::string& detail, double left_s) {
   if (quiet_) return;
   auto now = std::chrono::steady_clock::now();
   double elapsed = std::chrono::duration<double>(now - start_).count();
@@ -52,9 +54,9 @@ void Progress::update(double fraction, const std::string& detail) {
   if (shown_ && since < (tty_ ? kTtyInterval : kLogInterval)) return;
   last_ = now;
   const double moving = std::chrono::duration<double>(now - moved_at_).count();
-  double left = (moved_from_ >= 0 && fraction > moved_from_ + 1e-9)
-                    ? moving * (1.0 - fraction) / (fraction - moved_from_)
-                    : NAN;
+  double left = std::isfinite(left_s)                           ? left_s
+                : (moved_from_ >= 0 && fraction > moved_from_ + 1e-9) ? moving * (1.0 - fraction) / (fraction - moved_from_)
+                                                                      : NAN;
   std::fprintf(stderr, "%s[%s] %5.1f%%  %s  elapsed %s, ~%s left%s", tty_ ? "\r" : "", label_.c_str(),
                100.0 * fraction, detail.c_str(), format_duration(elapsed).c_str(), format_duration(left).c_str(),
                tty_ ? "   " : "\n");

@@ -14,6 +14,9 @@ class Progress {
   ~Progress();
   /// fraction in [0, 1]; `detail` is what is being done ("t = -1.50 h").
   void update(double fraction, const std::string& detail);
+  /// The same with the caller's estimate of the time left (s; NaN: the line's own, from the
+  /// fraction's progress), e.g. work units that know a unit's expected length.
+  void update(double fraction, const std::string& detail, double left_s);
   /// Ends the line (if one was shown).
   void done();
   double elapsed_s() const;

@@ -481,7 +481,7 @@ void Scenario::resolve() {
     for (const auto& p : nodes[i].outputs) bus.declare(p.channel, p.type, nodes[i].name, p.columns);
 }
 
-std::string Scenario::plan() const {
+std::string Scenario::plan(const std::vector<int>& cores) const {
   std::ostringstream out;
   out << "scenario " << context.scenario_name << " (" << context.scenario_file << ")\n";
   out << "  window " << format_quantity(context.t_start, "h") << " .. " << format_quantity(context.t_stop, "h")
@@ -504,6 +504,8 @@ std::string Scenario::plan() const {
       out << "       reads  " << in.channel << " : " << in.type << "  <- " << bus.channel(in.channel).producer << "\n";
     }
     for (const auto& o : n.outputs) out << "       writes " << o.channel << " : " << o.type << " [" << o.unit << "]\n";
+    if (n.component)
+      for (const auto& line : n.component->plan(cores)) out << "       " << line << "\n";
   }
   bool skipped = false;
   for (const auto& n : nodes) {

@@ -60,8 +60,9 @@ class Scenario {
   Bus bus;
   double estimated_output_bytes = 0;  ///< every output written per sync, over the window
 
-  /// "what would be built and in which order" for `tidesurf validate`.
-  std::string plan() const;
+  /// "what would be built and in which order" for `tidesurf validate`, with each component's
+  /// own plan lines (Component::plan: a study's cost, wall times on each of `cores` cores).
+  std::string plan(const std::vector<int>& cores = {}) const;
 
  private:
   static void build(Scenario& sc, const YAML::Node& root, const std::string& file, const std::string& base_dir,

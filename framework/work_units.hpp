@@ -18,6 +18,10 @@ struct WorkUnitsOptions {
   int rank = 0, ranks = 1;
   std::function<void()> barrier;  ///< wait for every rank (empty: one process)
   bool quiet = false;
+  /// Expected wall seconds of one unit on one thread (0: unknown), e.g. a cost estimate: the
+  /// progress line's time left until the first unit has finished, then the finished units'
+  /// mean takes over (either raised to the longest running unit's time so far).
+  double unit_seconds = 0;
   /// Called once before the first unit of this rank runs (e.g. build a shared bed), with a
   /// progress callback for its own lines; skipped when this rank has nothing to run.
   std::function<void(const std::function<void(const std::string&)>& progress)> before_first;
@@ -38,6 +42,12 @@ struct WorkUnitsReport {
 WorkUnitsReport run_work_units(std::size_t count, const std::function<bool(std::size_t)>& is_finished,
                                const std::function<void(std::size_t)>& run,
                                const std::function<std::string(std::size_t)>& describe, const WorkUnitsOptions& options);
+
+/// Wall seconds until `queued` units not yet started and the running ones (each running for
+/// `running_s[i]` s) have finished on `threads` threads, every unit taking `unit_s` (a unit
+/// past that is taken to end now): the schedule of equal units, each started on the first free
+/// thread. NaN when unit_s is not > 0.
+double work_units_left_s(std::size_t queued, const std::vector<double>& running_s, double unit_s, int threads);
 
 /// Units of this rank still to run: k % ranks == rank and not is_finished(k).
 std::vector<std::size_t> units_to_run(std::size_t count, int rank, int ranks,

@@ -17,10 +17,12 @@
 #include "components/output/vtk_surface_writer.hpp"
 #include "components/resurfacing/adaptive_sampling.hpp"
 #include "components/resurfacing/response_table.hpp"
+#include "components/resurfacing/study_cost.hpp"
 #include "components/resurfacing/surface_arrays.hpp"
 #include "framework/json.hpp"
 #include "framework/registry.hpp"
 #include "framework/runner.hpp"
+#include "framework/sweep.hpp"
 #include "framework/work_units.hpp"
 
 namespace tidesurf {
@@ -252,6 +254,8 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
         if (fa.initial_slope_deg != fb.initial_slope_deg) return fa.initial_slope_deg > fb.initial_slope_deg;
         return fa.slope_variation_deg > fb.slope_variation_deg;
       });
+    const FacetHistory& h0 = history.begin()->second;
+    const PatchCost cost = estimate_patch_cost(protocol, h0.t.back() - h0.t.front());
     for (std::size_t b = 0; b < batches.size(); ++b) {
       const auto& batch = batches[b];
       WorkUnitsOptions wo;
@@ -260,6 +264,8 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
       wo.rank = ctx.rank, wo.ranks = ctx.ranks;
       wo.barrier = ctx.barrier;
       wo.quiet = ctx.quiet;
+      // The time left before a unit has finished: a unit of the second batch reuses a tilted bed.
+      wo.unit_seconds = batches.size() > 1 && b == 1 ? cost.encounter_core_s() : cost.patch_core_s();
       wo.before_first = [&](const std::function<void(const std::string&)>& progress) {
         dem::ensure_bed(protocol, dir + "/units", nullptr, log, progress);
       };
@@ -655,6 +661,35 @@ void ResurfacingStudy::after_sweep(const SweepOutcome& o) {
   if (ctx.rank == 0 && !ctx.quiet)
     std::cout << "study: wrote " << o.root << "/response/, per orientation summary.json, surface.vtp, resurfacing_map.png; "
               << o.root << "/orientations.csv, orientations.png, surface.vtp, resurfacing_probability.png\n";
+}
+
+std::vector<std::string> ResurfacingStudy::plan(const std::vector<int>& cores) const {
+  const std::string dir = (ctx_.shared_dir.empty() ? ctx_.out_dir : ctx_.shared_dir) + "/response";
+  if (params_.has("response_table"))
+    return {"response table named (" + params_.string("response_table") + "): 0 patches to compute"};
+  std::vector<std::string> lines;
+  if (response_table_exists(dir))
+    lines.push_back("a table is in " + dir + ": a run computes 0 patches if its DEM digest is this scenario's "
+                    "(else it is refused); the estimate is for computing it anew");
+  const StudySettings set = settings_of(params_);
+  const dem::PatchProtocol protocol = patch_protocol_from(params_, dir);  // cache_dir as the run has it
+  TablePlan plan;
+  // The orientations pooled: the cases of the scenario file's sweep (none: this run's one).
+  try {
+    plan.orientations = std::max<std::size_t>(1, read_sweep(ctx_.scenario_file).size());
+  } catch (const std::exception&) {  // validate reports a bad sweep itself
+  }
+  plan.budget = set.budget;
+  plan.pilot_fraction = set.pilot_fraction;
+  const BinEdges edges = BinEdges::study();
+  plan.bins = (edges.slope_deg.size() - 1) * (edges.dslope_deg.size() - 1);
+  plan.friction_angle_deg = set.friction_angle_deg;
+  std::vector<int> k{set.threads};  // this machine's units at once, then the caller's
+  k.insert(k.end(), cores.begin(), cores.end());
+  const bool bed_cached = fs::exists(protocol.cache_dir + "/bed_" + dem::bed_key(protocol) + ".bed");
+  for (auto& line : table_cost_lines(estimate_table_cost(protocol, ctx_.t_stop - ctx_.t_start, plan), k, bed_cached))
+    lines.push_back(std::move(line));
+  return lines;
 }
 
 std::vector<std::string> ResurfacingStudy::summary() const { return summary_lines_; }

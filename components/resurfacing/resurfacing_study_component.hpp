@@ -28,6 +28,8 @@ class ResurfacingStudy : public Component {
   void finalize() override;
   std::vector<std::string> summary() const override;
   std::vector<std::pair<std::string, double>> summary_values() const override;
+  /// For `tidesurf validate`: the table's units, beds and estimated core-hours (study_cost.hpp).
+  std::vector<std::string> plan(const std::vector<int>& cores) const override;
   /// After a sweep: the response table from every case's facets, then every case's maps, and
   /// DIR/orientations.csv/png, DIR/surface.vtp and DIR/resurfacing_probability.png.
   static void after_sweep(const SweepOutcome& outcome);
