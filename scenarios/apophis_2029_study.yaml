@@ -2,11 +2,22 @@
 # the full protocol, drawn from the pooled facets of the 3 representative and 30 random
 # encounter orientations (allocated adaptively over the slope / slope-variation bins, with 95 %
 # bootstrap intervals), mapped onto all 33 orientations; across them, per facet, the
-# probability of >= 3 % resurfacing. Cost: a patch of the full protocol is 1.0e8 steps of 7141
-# grains = 7.2e11 particle-steps (docs/performance.md); at the measured 15-16 M particle-steps/s
-# of one thread that is ~13 core-hours a patch (projected from rates: a full-protocol patch at
-# this contact has not been run to the end), so the table is ~8,500 core-hours, 33 times less
-# than one table per orientation. The 33 dynamics cases take minutes each. A cluster job (the patches spread over the ranks; finished ones are never recomputed):
+# probability of >= 3 % resurfacing.
+# Cost, as `tidesurf validate scenarios/apophis_2029_study.yaml --ranks 256` prints it: 655 units
+# of 7141 grains (pilot 197, then 458), 1 base bed and 655 tilted beds (tilt_reuse 0: each patch
+# tilts its own); 4 h tilt + 2 h settle + 6 h encounter. PROJECTED from the engine's measured
+# per-core rate (15.4 M particle-steps/s at 7141 grains), not measured on this scenario (no
+# full-size patch of this protocol has run to the end):
+#   constant_stiffness at 0.02 m/s (dt 4.29e-4 s): 1.01e8 steps = 13.0 core-hours a patch,
+#     8,528 core-hours for the table, 39 h of wall on 256 ranks (3 patch times);
+#   contact_law: seed_table (dt 7.23e-3 s): 5.97e6 steps = 46 min a patch, 506 core-hours,
+#     2.4 h on 256 ranks.
+# MEASURED: the estimate's steps and rate on 4 real seed_table patches of 1785 grains (4 m box,
+# bench/study_cost/four_patches.yaml): 117-122 s of CPU each against 131 s estimated, the steps
+# exact (docs/performance.md "Cost estimate of a study"). One table for the 33 orientations is
+# 33 times cheaper than one per orientation. The 33 dynamics cases are not counted (seconds to
+# minutes each with their writers, docs/performance.md).
+# A cluster job (the patches spread over the ranks; finished ones are never recomputed):
 #   mpirun -np 256 build/release/tidesurf run scenarios/apophis_2029_study.yaml
 # Slurm and mpirun host-list scripts, the rank limit and the resume: examples/cluster/README.md.
 # Outputs: out/apophis_2029_study/response/ (patches.csv, bins.csv, response.json), per
