@@ -672,6 +672,13 @@ std::vector<std::string> ResurfacingStudy::plan(const std::vector<int>& cores) c
     lines.push_back("a table is in " + dir + ": a run computes 0 patches if its DEM digest is this scenario's "
                     "(else it is refused); the estimate is for computing it anew");
   const StudySettings set = settings_of(params_);
+  if (!set.patch_store.empty() && fs::is_directory(set.patch_store)) {
+    std::size_t stored = 0;
+    for (const auto& e : fs::recursive_directory_iterator(set.patch_store))
+      stored += e.path().filename() == "result.json";
+    lines.push_back("patch store " + set.patch_store + ": " + std::to_string(stored) +
+                    " finished patches; a run skips those drawn again with the same inputs (not subtracted below)");
+  }
   const dem::PatchProtocol protocol = patch_protocol_from(params_, dir);  // cache_dir as the run has it
   TablePlan plan;
   // The orientations pooled: the cases of the scenario file's sweep (none: this run's one).
