@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "framework/progress.hpp"
+#include "framework/test_hooks.hpp"
 
 namespace tidesurf {
 
@@ -104,6 +105,7 @@ WorkUnitsReport run_work_units(std::size_t count, const std::function<bool(std::
       if (error.empty()) {
         ++done;
         finished_wall += std::chrono::duration<double>(Clock::now() - started[w]).count();
+        test_kill_after_units(done);  // resume tests: a kill at a deterministic point
       } else {
         ++failed;
         report.errors.push_back(error);

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include "framework/output_file.hpp"
+#include "framework/test_hooks.hpp"
 
 namespace tidesurf::dem {
 
@@ -320,6 +321,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
       const double minutes = std::chrono::duration<double>(Clock::now() - last_save).count() / 60.0;
       if (P.checkpoint_minutes > 0 && minutes >= P.checkpoint_minutes) {
         now.save(prep_ckpt);
+        test_kill_at_checkpoint("prepare");
         last_save = Clock::now();
       }
     };
@@ -386,6 +388,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
       // first checkpoint, a state without rows, which a rerun would ignore.
       write_moved_csv(enc_rows, run.rows);
       sys.save(enc_ckpt);
+      test_kill_at_checkpoint("encounter");
       last_save = Clock::now();
     }
   }

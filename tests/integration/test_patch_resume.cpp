@@ -6,11 +6,9 @@
 #include <signal.h>
 #include <sys/types.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <thread>
 
 #include "tests/integration/cli_helpers.hpp"
 
@@ -53,34 +51,21 @@ Result tape_for(const std::string& dir) {
   return run("run " + dir + "/dyn.yaml --out " + dir + "/dyn --quiet");
 }
 
-/// Starts `scenario` in the background, SIGKILLs it as soon as a checkpoint named `prefix`*
-/// exists in its unit's work folder, and returns the unit folder ("" when none appeared; the
-/// test then fails). `*finished` is set when the run ended before the kill landed.
-std::string kill_at_checkpoint(const std::string& dir, const std::string& scenario, const std::string& out,
-                               const std::string& prefix, bool* finished) {
-  std::string pidfile = dir + "/pid";
-  std::system((std::string(TIDESURF_BINARY) + " run " + scenario + " --out " + out + " --quiet >/dev/null 2>&1 & echo $! > " +
-               pidfile).c_str());
-  pid_t pid = 0;
-  std::ifstream(pidfile) >> pid;
-  if (pid <= 0) return "";
+/// Runs `scenario`, which dies by SIGKILL right after writing its first checkpoint `name`
+/// (prepare, encounter; TIDESURF_TEST_KILL_AT_CHECKPOINT, framework/test_hooks.hpp), and
+/// returns the unit folder ("" when the run did not die there; the test then fails).
+/// `*finished` is set when the run ended normally instead.
+std::string kill_at_checkpoint(const std::string&, const std::string& scenario, const std::string& out,
+                               const std::string& name, bool* finished) {
+  const Result r = run_command("TIDESURF_TEST_KILL_AT_CHECKPOINT=" + name + " " + std::string(TIDESURF_BINARY) +
+                               " run " + scenario + " --out " + out + " --quiet");
   std::string unit;
-  auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(120);
-  bool checkpointed = false;
-  while (std::chrono::steady_clock::now() < deadline) {
-    if (fs::exists(out))
-      for (const auto& e : fs::directory_iterator(out))
-        if (e.path().filename().string().rfind("patch_", 0) == 0) unit = e.path().string();
-    if (!unit.empty() && has_checkpoint(unit + "/work", prefix)) {
-      checkpointed = true;
-      break;
-    }
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  }
-  ::kill(pid, SIGKILL);
-  std::system(("while kill -0 " + std::to_string(pid) + " 2>/dev/null; do sleep 0.05; done").c_str());
-  *finished = checkpointed && fs::exists(unit + "/result.json");
-  return checkpointed ? unit : "";
+  if (fs::exists(out))
+    for (const auto& e : fs::directory_iterator(out))
+      if (e.path().filename().string().rfind("patch_", 0) == 0) unit = e.path().string();
+  *finished = r.exit_code == 0;
+  const bool checkpointed = !unit.empty() && has_checkpoint(unit + "/work", name + "_");
+  return !*finished && checkpointed ? unit : "";
 }
 
 /// The fields of result.json that must match between a resumed and an uninterrupted run.
@@ -129,7 +114,7 @@ std::string killed_in_the_encounter(const std::string& dir, std::string* killed,
   EXPECT_EQ(r.exit_code, 0) << r.output;
   if (r.exit_code != 0) return "";
   *killed = patch_scenario(dir, "killed", "0.0001 min");
-  return kill_at_checkpoint(dir, *killed, dir + "/killed", "encounter_", finished);
+  return kill_at_checkpoint(dir, *killed, dir + "/killed", "encounter", finished);
 }
 
 }  // namespace
@@ -140,7 +125,7 @@ TEST(PatchResume, KilledRunResumesToTheUninterruptedResult) {
   bool finished = false;
   std::string unit = killed_in_the_encounter(dir, &killed, &finished);
   ASSERT_FALSE(unit.empty()) << "no encounter checkpoint appeared";
-  if (finished) GTEST_SKIP() << "the run finished before the kill landed";
+  ASSERT_FALSE(finished) << "the run was not killed at its checkpoint";
 
   rerun_and_expect_the_uninterrupted_result(killed, out, unit);
 
@@ -171,7 +156,7 @@ TEST(PatchResume, RowsPastTheCheckpointedStateAreDroppedOnResume) {
   bool finished = false;
   std::string unit = killed_in_the_encounter(dir, &killed, &finished);
   ASSERT_FALSE(unit.empty()) << "no encounter checkpoint appeared";
-  if (finished) GTEST_SKIP() << "the run finished before the kill landed";
+  ASSERT_FALSE(finished) << "the run was not killed at its checkpoint";
   std::string rows;  // encounter_<key>.rows.csv, the only .csv in the work folder
   for (const auto& e : fs::directory_iterator(unit + "/work"))
     if (e.path().extension() == ".csv") rows = e.path().string();
@@ -203,9 +188,9 @@ TEST(PatchResume, RunKilledInTheTiltResumesThereToTheUninterruptedResult) {
   std::string killed = patch_scenario(dir, "killed", "0.0001 min", "0.05 h", "beds_killed");
   std::string out = dir + "/killed";
   bool finished = false;
-  std::string unit = kill_at_checkpoint(dir, killed, out, "prepare_", &finished);
+  std::string unit = kill_at_checkpoint(dir, killed, out, "prepare", &finished);
   ASSERT_FALSE(unit.empty()) << "no checkpoint of the tilt appeared";
-  if (finished) GTEST_SKIP() << "the run finished before the kill landed";
+  ASSERT_FALSE(finished) << "the run was not killed at its checkpoint";
 
   rerun_and_expect_the_uninterrupted_result(killed, out, unit);
   // The preparation checkpoint is gone once the tilted bed exists.

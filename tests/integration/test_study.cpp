@@ -25,6 +25,8 @@ using ::testing::HasSubstr;
 namespace {
 
 // Tiny DEM patches: 50 grains, minutes of tilt and settle (what the study does, not its physics).
+// Almost no rolling and twisting resistance, so that the steeper patches move grains and the
+// equality tests below compare results that are not all zero (they assert it).
 std::string study_yaml(const std::string& dir, const std::string& extra, bool sweep) {
   return "time: {start: -0.15 h, stop: 0 h, sync: 60 s}\n"
          "components:\n"
@@ -35,6 +37,7 @@ std::string study_yaml(const std::string& dir, const std::string& extra, bool sw
          "  surface:\n    type: surface.acceleration\n"
          "  study:\n    type: study.resurfacing\n    particles: 50\n    box: 1.2 m\n"
          "    tilt_time: 0.003 h\n    settle_time: 0.003 h\n    expected_speed: 0.001 m/s\n"
+         "    mu_r: 0.02\n    mu_t: 0.02\n"
          "    record_interval: 120 s\n    bootstrap: 200\n    cache_dir: " + dir + "/beds\n" + extra +
          "  map:\n    type: output.vtk_surface\n"
          "outputs: [study, map]\n" +
@@ -56,6 +59,13 @@ bool have_result(const std::string& units_dir) {
 }
 
 bool have_mpirun() { return std::system("command -v mpirun >/dev/null 2>&1") == 0; }
+
+// Grains moved over all patches of a table (an equality of tables that moved nothing proves little).
+long moved_in(const std::string& patches_csv) {
+  long n = 0;
+  for (const auto& p : tidesurf::read_patches_csv(patches_csv)) n += p.moved;
+  return n;
+}
 
 // patches.csv without its wall-time and orientation columns (two runs of one orientation in
 // folders of other names: the orientation is the folder name).
@@ -150,6 +160,7 @@ TEST(Study, ThreadedAndMpiRunsAgreeAndALostUnitIsRecomputedAlone) {
     EXPECT_TRUE(std::filesystem::exists(dir + "/threads/" + f)) << f;
   const std::string bins = read(dir + "/threads/response/bins.csv");
   const std::string patches = without_wall_time(dir + "/threads/response/patches.csv");
+  ASSERT_GT(moved_in(dir + "/threads/response/patches.csv"), 0) << "the patches compared below moved nothing";
 
   // Lose the table and one finished unit (as a kill mid-study would): the rerun computes that one.
   std::string victim;
@@ -185,21 +196,17 @@ TEST(Study, KilledMidwayResumesRecomputingOnlyUnfinishedUnits) {
   std::string scenario = tiny_study(dir);
   Result r = run("run " + scenario + " --out " + dir + "/whole --quiet");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  // One unit at a time, so that the kill lands between units.
-  std::string out = dir + "/killed", pidfile = dir + "/pid";
-  std::system((std::string(TIDESURF_BINARY) + " run " + scenario + " --out " + out +
-               " --set components.study.unit_threads=1 --quiet >/dev/null 2>&1 & echo $! > " + pidfile).c_str());
-  int pid = 0;
-  std::ifstream(pidfile) >> pid;
-  ASSERT_GT(pid, 0);
-  for (int i = 0; i < 12000 && !have_result(out + "/response/units"); ++i) usleep(10000);
-  ::kill(pid, SIGKILL);
-  std::system(("while kill -0 " + std::to_string(pid) + " 2>/dev/null; do sleep 0.05; done").c_str());
-  ASSERT_TRUE(have_result(out + "/response/units")) << "no unit finished before the time limit";
-  if (std::filesystem::exists(out + "/response/response.json")) GTEST_SKIP() << "the study finished before the kill landed";
+  ASSERT_GT(moved_in(dir + "/whole/response/patches.csv"), 0) << "the patches compared below moved nothing";
+  // Killed (SIGKILL, as kill -9) right after its first unit finished: a deterministic point.
+  const std::string out = dir + "/killed";
+  r = run_command("TIDESURF_TEST_KILL_AFTER_UNITS=1 " + std::string(TIDESURF_BINARY) + " run " + scenario +
+                  " --out " + out + " --set components.study.unit_threads=1 --quiet");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  ASSERT_TRUE(have_result(out + "/response/units"));
+  ASSERT_FALSE(std::filesystem::exists(out + "/response/response.json"));
   r = run("run " + scenario + " --out " + out + " --set components.study.unit_threads=1");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, ::testing::ContainsRegex("round 0: 3 patches, [12] finished earlier or on other ranks, [12] to run here"));
+  EXPECT_THAT(r.output, HasSubstr("round 0: 3 patches, 1 finished earlier or on other ranks, 2 to run here"));
   EXPECT_EQ(read(out + "/response/bins.csv"), read(dir + "/whole/response/bins.csv"));
   EXPECT_EQ(without_wall_time(out + "/response/patches.csv"), without_wall_time(dir + "/whole/response/patches.csv"));
 }
@@ -225,6 +232,7 @@ TEST(Study, PatchStoreKeepsFinishedPatchesForARunInAnotherFolder) {
   for (const auto& p : tidesurf::read_patches_csv(dir + "/first/response/patches.csv")) table_keys.insert(p.unit_key);
   ASSERT_EQ(table_keys.size(), 3u);
   EXPECT_EQ(keys, table_keys);
+  ASSERT_GT(moved_in(dir + "/first/response/patches.csv"), 0) << "the patches compared below moved nothing";
 
   // A run into a fresh folder (a new session: out/ is gone) computes nothing and gives the same table.
   r = run("run " + scenario + " --out " + dir + "/second");
