@@ -36,19 +36,11 @@ const char* kUsage =
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+
+/// The command's exit status; errors are reported here, on the rank that met them.
+int run_command(const std::string& command, const std::vector<std::string>& rest) {
   using namespace tidesurf;
-  std::vector<std::string> args(argv + 1, argv + argc);
-  if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
-    std::fputs(kUsage, args.empty() ? stderr : stdout);
-    return args.empty() ? cli::kBadInput : cli::kOk;
-  }
-  std::string command = args[0];
-  std::vector<std::string> rest(args.begin() + 1, args.end());
-  cli::ranks_init(&argc, &argv);
-  struct Finalize {
-    ~Finalize() { cli::ranks_finalize(); }
-  } finalize_ranks;
   try {
     if (command == "run") return cli::command_run(rest);
     if (command == "validate") return cli::command_validate(rest);
@@ -77,4 +69,26 @@ int main(int argc, char** argv) {
     std::cerr << "tidesurf: run failed: " << e.what() << "\n";
     return cli::kFailed;
   }
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  using namespace tidesurf;
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "-h" || args[0] == "--help" || args[0] == "help") {
+    std::fputs(kUsage, args.empty() ? stderr : stdout);
+    return args.empty() ? cli::kBadInput : cli::kOk;
+  }
+  std::string command = args[0];
+  std::vector<std::string> rest(args.begin() + 1, args.end());
+  cli::ranks_init(&argc, &argv);
+  const int code = run_command(command, rest);
+  // A failed rank ends the job: MPI_Finalize here would wait for ranks stuck at a barrier.
+  if (code != cli::kOk) {
+    std::cerr.flush();
+    cli::ranks_abort(code);
+  }
+  cli::ranks_finalize();
+  return code;
 }

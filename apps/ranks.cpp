@@ -36,6 +36,14 @@ void ranks_finalize() {
 #endif
 }
 
+void ranks_abort(int code) {
+#ifdef TIDESURF_HAVE_MPI
+  if (g_mpi && g_size > 1) MPI_Abort(MPI_COMM_WORLD, code);
+#else
+  (void)code;
+#endif
+}
+
 int rank() { return g_rank; }
 int rank_count() { return g_size; }
 

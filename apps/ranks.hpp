@@ -10,6 +10,9 @@ namespace tidesurf::cli {
 
 void ranks_init(int* argc, char*** argv);
 void ranks_finalize();
+/// End every rank of the job with `code` (MPI_Abort): a rank that fails must not leave the
+/// others waiting at a barrier for ever. A no-op in a single process.
+void ranks_abort(int code);
 int rank();
 int rank_count();
 /// Set rank, folders and hooks on a run's context (rank > 0 writes private files to

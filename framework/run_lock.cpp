@@ -72,4 +72,28 @@ RunFolderLock::~RunFolderLock() {
   ::close(fd_);
 }
 
+CacheEntryLock::CacheEntryLock(const std::string& lock_path, const std::function<void()>& on_wait) {
+  fd_ = ::open(lock_path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+  if (fd_ < 0)
+    throw RunError("cannot create the cache lock " + lock_path + ": " + std::strerror(errno) +
+                   " (is the cache folder writable?)");
+  if (::flock(fd_, LOCK_EX | LOCK_NB) == 0) return;
+  if (errno != EWOULDBLOCK) {
+    int err = errno;
+    ::close(fd_);
+    throw RunError("cannot lock " + lock_path + ": " + std::strerror(err));
+  }
+  if (on_wait) on_wait();
+  while (::flock(fd_, LOCK_EX) != 0) {
+    if (errno == EINTR) continue;
+    int err = errno;
+    ::close(fd_);
+    throw RunError("cannot lock " + lock_path + ": " + std::strerror(err));
+  }
+}
+
+CacheEntryLock::~CacheEntryLock() {
+  if (fd_ >= 0) ::close(fd_);  // the file stays: a waiter may hold it open
+}
+
 }  // namespace tidesurf

@@ -5,6 +5,7 @@
 // next run takes it over and says whose it was.
 #pragma once
 
+#include <functional>
 #include <string>
 
 namespace tidesurf {
@@ -17,6 +18,21 @@ class RunFolderLock {
   ~RunFolderLock();
   RunFolderLock(const RunFolderLock&) = delete;
   RunFolderLock& operator=(const RunFolderLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+/// Exclusive use of a shared cache entry across processes and hosts (flock on `lock_path`,
+/// which NFS emulates with byte-range locks): two MPI ranks that need the same bed take turns,
+/// so the second loads the first one's file instead of building it again or writing over it.
+/// Blocks until the lock is free; `on_wait` is called once first if another process holds it.
+class CacheEntryLock {
+ public:
+  CacheEntryLock(const std::string& lock_path, const std::function<void()>& on_wait = {});
+  ~CacheEntryLock();
+  CacheEntryLock(const CacheEntryLock&) = delete;
+  CacheEntryLock& operator=(const CacheEntryLock&) = delete;
 
  private:
   int fd_ = -1;

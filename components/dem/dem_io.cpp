@@ -4,7 +4,7 @@
 //   16 bytes magic "TIDESURF-DEM-BED", uint32 version, uint64 payload bytes, uint32 CRC-32
 //   of the payload, then the payload (parameters, constants, clock, particle arrays, pair
 //   list with histories, floor histories, reference positions, energy bookkeeping).
-// Written to "<path>.tmp" and renamed over <path>, so a crash never leaves a torn file.
+// Written to a private temporary and renamed over <path>, so a crash never leaves a torn file.
 #include <zlib.h>
 
 #include <cmath>
@@ -14,6 +14,7 @@
 #include <type_traits>
 
 #include "components/dem/dem_system.hpp"
+#include "framework/output_file.hpp"
 
 namespace tidesurf::dem {
 
@@ -154,7 +155,7 @@ void DemSystem::save(const std::string& path) const {
   w.vec(floor_hist_); w.vec(floor_touch_);
   w.vec(p_.frozen); w.put(skipped_time_);
 
-  const std::string tmp = path + ".tmp";
+  const std::string tmp = private_temp_path(path);  // beds live in caches shared by ranks
   {
     std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
     if (!f) throw DemFileError("DEM bed file " + tmp + ": cannot open for writing");

@@ -12,6 +12,7 @@
 #include <sstream>
 #include "framework/output_file.hpp"
 #include "framework/test_hooks.hpp"
+#include "framework/run_lock.hpp"
 
 namespace tidesurf::dem {
 
@@ -183,8 +184,14 @@ std::string ensure_bed(const PatchProtocol& P, const std::string& work_dir, BedR
   const std::string key = bed_key(P);
   const std::string path = dir + "/bed_" + key + ".bed";
   if (fs::exists(path)) return path;
-  // The build checkpoints in the patch's own work folder (two patches may build the same bed
-  // at once), at stage ends and every checkpoint_minutes, and resumes from there.
+  // MPI ranks sharing the cache take turns: the second waits and loads the first one's bed
+  // instead of building it again and writing over the same file.
+  const CacheEntryLock lock(path + ".lock", [&] {
+    if (log) log("another process is building the bed " + path + "; waiting for it");
+  });
+  if (fs::exists(path)) return path;
+  // The build checkpoints in the patch's own work folder, at stage ends and every
+  // checkpoint_minutes, and resumes from there.
   fs::create_directories(work_dir);
   const BedCheckpoint ckpt{work_dir + "/bed_" + key + ".ckpt", P.checkpoint_minutes};
   const bool resumed = fs::exists(ckpt.path);

@@ -9,6 +9,7 @@
 #include <fstream>
 
 #include "framework/digest.hpp"
+#include "framework/output_file.hpp"
 #include <cmath>
 #include <cstdio>
 
@@ -82,7 +83,7 @@ bool load_cache(const std::string& path, size_t n, std::vector<FieldValue>& out)
 void save_cache(const std::string& path, const std::vector<FieldValue>& values) {
   std::error_code ec;
   std::filesystem::create_directories(std::filesystem::path(path).parent_path(), ec);
-  std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  std::string tmp = private_temp_path(path);
   {
     std::ofstream f(tmp, std::ios::binary);
     std::uint64_t count = values.size();

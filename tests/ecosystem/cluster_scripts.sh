@@ -33,9 +33,18 @@ sweep:
     y: {components.spin.orientation: {earth_axis: y}}
 YAML
 fail() { echo "FAIL: $*"; exit 1; }
+# Each launch gets 5 minutes (a tiny study takes seconds): a hung rank fails the test with
+# its log instead of running into ctest's timeout with nothing printed.
+launch() {
+  local log=$1; shift
+  local rc=0
+  timeout --kill-after=10 300 "$@" > "$log" 2>&1 || rc=$?
+  if [[ $rc -eq 124 || $rc -eq 137 ]]; then cat "$log"; fail "hung for 5 minutes: $*"; fi
+  return $rc
+}
 export TIDESURF_BIN=$bin SCENARIO=$work/tiny.yaml OVERSUBSCRIBE=1
 
-OUT=$work/hosts RANKS=2 "$src/examples/cluster/apophis_study_mpirun.sh" > "$work/first.log" 2>&1 || { cat "$work/first.log"; fail "mpirun script"; }
+OUT=$work/hosts RANKS=2 launch "$work/first.log" "$src/examples/cluster/apophis_study_mpirun.sh" || { cat "$work/first.log"; fail "mpirun script"; }
 [[ -s $work/hosts/response/bins.csv && -s $work/hosts/response/patches.csv ]] || { cat "$work/first.log"; fail "no response table"; }
 for c in x y; do
   [[ -s $work/hosts/$c/summary.json ]] || { cat "$work/first.log"; fail "case $c has no summary"; }
@@ -44,7 +53,7 @@ done
 grep -q "response table, round 0: 3 patches, 1 finished earlier or on other ranks, 2 to run here" "$work/first.log" \
   || { cat "$work/first.log"; fail "the patches were not split over 2 ranks"; }
 [[ -d $work/hosts/x/.rank1 ]] || fail "no rank 1 folder: MPI did not start 2 ranks"
-OUT=$work/hosts RANKS=2 "$src/examples/cluster/apophis_study_mpirun.sh" > "$work/second.log" 2>&1 || { cat "$work/second.log"; fail "rerun"; }
+OUT=$work/hosts RANKS=2 launch "$work/second.log" "$src/examples/cluster/apophis_study_mpirun.sh" || { cat "$work/second.log"; fail "rerun"; }
 [[ $(grep -c "finished earlier with the same inputs, skipped" "$work/second.log") -eq 2 ]] \
   || { cat "$work/second.log"; fail "the rerun did not skip both finished cases"; }
 grep -q "response table .* finished earlier .*3 patches, 0 computed" "$work/second.log" \
@@ -65,7 +74,7 @@ cp "$work/hosts/response/bins.csv" "$work/bins.csv"
 rm "$work/hosts/response/response.json"
 victim=$(ls -d "$work"/hosts/response/units/y/patch_* | head -1)
 rm "$victim/result.json"
-PATH=$work/bin:$PATH SLURM_NTASKS=2 OUT=$work/hosts bash "$src/examples/cluster/apophis_study.slurm" > "$work/slurm.log" 2>&1 \
+PATH=$work/bin:$PATH SLURM_NTASKS=2 OUT=$work/hosts launch "$work/slurm.log" bash "$src/examples/cluster/apophis_study.slurm" \
   || { cat "$work/slurm.log"; fail "slurm script"; }
 [[ $(grep -c "finished earlier with the same inputs, skipped" "$work/slurm.log") -eq 2 ]] || { cat "$work/slurm.log"; fail "cases not skipped"; }
 grep -q "response table, round 0: 3 patches, [23] finished earlier or on other ranks, [01] to run here" "$work/slurm.log" \
@@ -77,7 +86,7 @@ cmp -s "$work/bins.csv" "$work/hosts/response/bins.csv" || fail "the resumed tab
 # A launcher without MPI ranks is refused before any work (exit 2, says what to set).
 printf '#!/usr/bin/env bash\nwhile [[ $1 == --* ]]; do shift; done\nexec env -u PMIX_RANK "$@"\n' > "$work/bin/srun"
 set +e
-PATH=$work/bin:$PATH SLURM_NTASKS=2 OUT=$work/norank bash "$src/examples/cluster/apophis_study.slurm" > "$work/norank.log" 2>&1
+PATH=$work/bin:$PATH SLURM_NTASKS=2 OUT=$work/norank launch "$work/norank.log" bash "$src/examples/cluster/apophis_study.slurm"
 rc=$?
 set -e
 [[ $rc -eq 2 ]] && grep -q "SRUN_MPI=pmix" "$work/norank.log" || { cat "$work/norank.log"; fail "a rank-less launcher was not refused (rc $rc)"; }

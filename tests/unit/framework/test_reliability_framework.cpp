@@ -7,7 +7,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <chrono>
+#include <future>
 #include <limits>
+#include <thread>
 
 #include "framework/output_file.hpp"
 #include "framework/run_lock.hpp"
@@ -164,4 +167,36 @@ TEST(RunLock, AStaleLockIsTakenOverWithANote) {
   std::string note;
   RunFolderLock lock(d, &note);
   EXPECT_THAT(note, HasSubstr("process 2147480001, which is no longer running"));
+}
+
+TEST(CacheEntryLock, ASecondTakerWaitsForTheFirstAndThenSeesItsFile) {
+  const std::string d = dir_for_test();
+  const std::string entry = d + "/bed.bed";
+  std::promise<void> taken;
+  std::thread builder([&] {
+    CacheEntryLock lock(entry + ".lock");
+    taken.set_value();
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    std::ofstream(entry) << "built\n";
+  });
+  taken.get_future().wait();
+  bool waited = false;
+  {
+    CacheEntryLock lock(entry + ".lock", [&] { waited = true; });
+    EXPECT_TRUE(waited) << "the holder was building: the second taker is told it waits";
+    EXPECT_TRUE(fs::exists(entry)) << "the lock is granted only after the first holder let go";
+  }
+  builder.join();
+  bool waited_again = false;
+  CacheEntryLock free_lock(entry + ".lock", [&] { waited_again = true; });
+  EXPECT_FALSE(waited_again) << "a free lock is taken at once";
+}
+
+TEST(PrivateTempPath, DiffersBetweenThreadsAndKeepsThePath) {
+  const std::string mine = private_temp_path("/c/bed.bed");
+  std::string other;
+  std::thread([&] { other = private_temp_path("/c/bed.bed"); }).join();
+  EXPECT_EQ(mine.rfind("/c/bed.bed.tmp.", 0), 0u) << mine;
+  EXPECT_NE(mine, other);
+  EXPECT_EQ(mine, private_temp_path("/c/bed.bed")) << "stable within a thread";
 }
