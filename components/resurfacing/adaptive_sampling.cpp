@@ -173,8 +173,11 @@ std::string format_interval(const Interval& i) {
   // Three significant digits of the estimate, the interval's ends to the same decimals.
   const double mag = std::fabs(i.value) > 1e-9 ? std::floor(std::log10(std::fabs(i.value))) : 0.0;
   const int decimals = static_cast<int>(std::clamp(2.0 - mag, 0.0, 9.0));
-  char b[160];
-  std::snprintf(b, sizeof b, "%.*f %% (95 %%: %.*f-%.*f %%)", decimals, i.value, decimals, i.lo, decimals, i.hi);
+  char b[200];
+  if (!std::isfinite(i.lo) || !std::isfinite(i.hi))
+    std::snprintf(b, sizeof b, "%.*f %% (95 %% interval not measured: a single bin holds patches)", decimals, i.value);
+  else
+    std::snprintf(b, sizeof b, "%.*f %% (95 %%: %.*f-%.*f %%)", decimals, i.value, decimals, i.lo, decimals, i.hi);
   return b;
 }
 
@@ -204,6 +207,36 @@ std::vector<double> bin_weights(const ResurfacingSummary& s, const std::vector<d
   return w;
 }
 
+namespace {
+
+/// Per bin of one patch, the deviations its bootstrap replicates add to its patch:
+/// +-(x - x')/sqrt(2), x' the mean of the nearest other bin holding patches (its slope row
+/// first). The collapsed-strata estimate of a one-unit stratum's variance (Hansen, Hurwitz &
+/// Madow 1953), conservative: the difference of the two bins' means counts as spread. Empty
+/// when the table has one occupied bin only.
+std::vector<std::vector<double>> one_patch_deviations(const BinTable& layout, const BinSamples& samples,
+                                                      const std::vector<double>& means) {
+  const std::size_t nd = layout.n_dslope(), nb = std::min(layout.bins.size(), samples.size());
+  std::vector<std::vector<double>> pools(nb);
+  for (std::size_t b = 0; b < nb; ++b) {
+    if (samples[b].size() != 1) continue;
+    std::size_t best = nb;
+    double best_d = 0;
+    for (std::size_t c = 0; c < nb; ++c) {
+      if (c == b || samples[c].empty()) continue;
+      const double di = std::fabs(double(c / nd) - double(b / nd)), dj = std::fabs(double(c % nd) - double(b % nd));
+      const double d = 100 * di + dj;  // rows apart count more than columns apart
+      if (best == nb || d < best_d) best = c, best_d = d;
+    }
+    if (best == nb) continue;
+    const double half = (means[b] - means[best]) / std::sqrt(2.0);
+    pools[b] = {half, -half};
+  }
+  return pools;
+}
+
+}  // namespace
+
 std::vector<Interval> bootstrap_weighted_means(const BinTable& layout, const BinSamples& samples,
                                                const std::vector<std::vector<double>>& weights,
                                                std::size_t replicates, std::uint64_t seed) {
@@ -232,9 +265,11 @@ std::vector<Interval> bootstrap_weighted_means(const BinTable& layout, const Bin
     if (counts[b]) means[b] /= static_cast<double>(counts[b]);
   }
   const std::vector<double> point = filled_bin_values(table_of(means, counts));
+  const std::vector<std::vector<double>> one_patch = one_patch_deviations(layout, samples, means);
   std::vector<std::vector<double>> reps(weights.size());
   std::mt19937_64 rng(seed);
   std::vector<double> m(nb);
+  bool unmeasured = false;  // a one-patch bin with no other bin to pair with
   for (std::size_t r = 0; r < replicates; ++r) {
     for (std::size_t b = 0; b < nb; ++b) {
       m[b] = 0;
@@ -245,7 +280,15 @@ std::vector<Interval> bootstrap_weighted_means(const BinTable& layout, const Bin
       if (counts[b] >= 2) {
         const double nb = static_cast<double>(counts[b]);
         m[b] = means[b] + std::sqrt(nb / (nb - 1)) * (m[b] - means[b]);
+      } else if (counts[b] == 1) {
+        // One patch: a deviation from the collapsed pair it forms with its nearest neighbour.
+        const std::vector<double>& pool = one_patch[b];
+        if (pool.empty())
+          unmeasured = true;
+        else
+          m[b] += pool[draw_below(rng, pool.size())];
       }
+      m[b] = std::max(0.0, m[b]);  // a resurfaced fraction is never negative
     }
     const std::vector<double> v = filled_bin_values(table_of(m, counts));
     for (std::size_t w = 0; w < weights.size(); ++w) reps[w].push_back(weighted(v, weights[w]));
@@ -256,7 +299,7 @@ std::vector<Interval> bootstrap_weighted_means(const BinTable& layout, const Bin
     iv.value = weighted(point, weights[w]);
     std::vector<double>& x = reps[w];
     x.erase(std::remove_if(x.begin(), x.end(), [](double d) { return !std::isfinite(d); }), x.end());
-    if (x.empty()) {
+    if (x.empty() || unmeasured) {
       iv.lo = iv.hi = std::nan("");
     } else {
       std::sort(x.begin(), x.end());

@@ -22,7 +22,12 @@
 // Intervals: a stratified bootstrap over patches (each bin's patches resampled with
 // replacement, the replicate's bin mean rescaled by sqrt(n_b / (n_b - 1)) about the bin mean
 // (Rao and Wu 1988), so that its variance is s_b^2 / n_b; the empty-bin fill rule applied to
-// every replicate), percentile 95 %. A bin of one patch contributes no spread.
+// every replicate), percentile 95 %. A bin of one patch has no spread of its own: it is
+// paired with its nearest occupied bin (its slope row first) and its replicates add
+// +-(x - x')/sqrt(2), the collapsed-strata variance (Hansen, Hurwitz & Madow 1953; wider than
+// the truth, since the two bins' difference counts as spread). A table of one occupied bin
+// has an interval that is NaN ("not measured"), never one of zero width. Replicate bin means
+// are floored at 0 (a resurfaced fraction is never negative).
 #pragma once
 
 #include <cstddef>

@@ -205,8 +205,8 @@ std::vector<std::string> table_cost_lines(const TableCost& t, const std::vector<
   const double bed = bed_cached || !p.bed_estimated ? 0.0 : p.bed_core_s(true);
   const double lo = t.units_core_s(false), hi = t.units_core_s(true);
   out.push_back("  total: " + range(lo, hi, hours) + " core-hours for the patches" +
-                (bed > 0 ? " + " + hours(bed) + " for the base bed (at most; a job's ranks that start before it is cached "
-                             "each build it)" : ""));
+                (bed > 0 ? " + " + hours(bed) + " for the base bed (at most; one rank builds it, "
+                             "the others wait for it)" : ""));
   std::vector<int> ks{1};
   for (int k : cores)
     if (k > 1 && std::find(ks.begin(), ks.end(), k) == ks.end()) ks.push_back(k);

@@ -153,6 +153,43 @@ TEST(AdaptiveSampling, TheBootstrapIntervalCoversTheTruthInAtLeast90Of100Repeats
   EXPECT_GT(width / 100, 0.0);  // intervals that are not points
 }
 
+// Budgets below two per occupied bin (the quick scenario's case): a bin of one patch takes
+// the spread of the pair it forms with its nearest neighbour (collapsed strata), so the
+// interval still covers the truth; before, such bins added no spread (39 of 100 at 1.5 per bin).
+TEST(AdaptiveSampling, BinsOfOnePatchArePairedAndTheIntervalStillCovers) {
+  SamplingOptions o;
+  PatchSampler probe(synthetic().pool, o);
+  std::size_t occupied = 0;
+  for (std::size_t b = 0; b < probe.bins(); ++b) occupied += probe.capacity(b) > 0;
+  for (const std::size_t budget : {occupied, occupied + occupied / 2}) {
+    int covered = 0;
+    double width = 0;
+    for (int r = 0; r < 100; ++r) {
+      std::size_t n = 0;
+      const Interval i = adaptive_study(static_cast<std::uint64_t>(900 + r), budget, 1000, &n);
+      ASSERT_EQ(n, budget);
+      ASSERT_TRUE(std::isfinite(i.lo) && std::isfinite(i.hi));
+      covered += i.lo <= synthetic().truth && synthetic().truth <= i.hi;
+      width += i.hi - i.lo;
+    }
+    std::printf("%zu patches in %zu bins: the interval covered the truth in %d of 100 repeats (mean width %.3f %%)\n",
+                budget, occupied, covered, width / 100);
+    EXPECT_GE(covered, 90) << budget << " patches";
+  }
+}
+
+TEST(AdaptiveSampling, ATableOfOneOccupiedBinHasNoIntervalRatherThanAPoint) {
+  const BinTable l = layout();
+  BinSamples one(l.bins.size());
+  one[30] = {1.5};
+  std::vector<double> w(l.bins.size(), 0.0);
+  w[30] = 0.5, w[31] = 0.5;  // the empty neighbour is filled from bin 30
+  const Interval i = bootstrap_weighted_means(l, one, {w}, 500, 1)[0];
+  EXPECT_DOUBLE_EQ(i.value, 1.5);
+  EXPECT_TRUE(std::isnan(i.lo) && std::isnan(i.hi));
+  EXPECT_EQ(format_interval(i), "1.50 % (95 % interval not measured: a single bin holds patches)");
+}
+
 TEST(AdaptiveSampling, FormatsTheIntervalAsTheConsoleShowsIt) {
   EXPECT_EQ(format_interval({1.02, 0.81, 1.30}), "1.02 % (95 %: 0.81-1.30 %)");
   EXPECT_EQ(format_interval({0.0512, 0.04, 0.061}), "0.0512 % (95 %: 0.0400-0.0610 %)");
