@@ -156,6 +156,26 @@ void check_patch_store(const std::string& store, const std::vector<std::pair<std
   write_file_atomic(json, json_text(j));
 }
 
+PatchUnitSpec study_unit_spec(const Parameters& study, const std::string& response_dir, const std::string& case_name,
+                              std::size_t facet, double initial_slope_deg, double slope_variation_deg) {
+  PatchUnitSpec spec;
+  spec.protocol = patch_protocol_from(study, response_dir);
+  spec.protocol.threads = 1;  // units are the parallel grain of a study; results do not depend on it
+  spec.facet = facet;
+  spec.out_dir = response_dir + "/units/" + case_name;
+  spec.snapshot_interval = study.real("snapshot_interval");
+  spec.top_layer_factor = study.real("top_layer");
+  spec.initial_slope_deg = initial_slope_deg;
+  spec.max_slope_change_deg = slope_variation_deg;
+  return spec;
+}
+
+bool find_finished_patch(const std::string& store, const std::string& case_name, const PatchUnitSpec& spec,
+                         const std::string& key, PatchUnitResult* result) {
+  return (!store.empty() && read_patch_result(store + "/" + case_name, spec.facet, key, result)) ||
+         read_patch_result(spec.out_dir, spec.facet, key, result);
+}
+
 bool response_table_exists(const std::string& dir) { return fs::exists(dir + "/response.json"); }
 
 ResponseTable load_response_table(const std::string& where, const std::vector<std::pair<std::string, std::string>>& dem) {

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "components/dem/patch_protocol.hpp"
+#include "components/dem/patch_unit.hpp"
 #include "components/resurfacing/resurfacing_statistics.hpp"
 #include "framework/json.hpp"
 #include "framework/parameters.hpp"
@@ -57,6 +58,18 @@ std::vector<std::string> differing_parameters(const Json& table_dem, const std::
 /// others; writes store.json when the folder has none (`claim`).
 void check_patch_store(const std::string& store, const std::vector<std::pair<std::string, std::string>>& dem,
                        bool claim);
+
+/// The unit the study runs for `facet` of orientation `case_name` (in
+/// response_dir/units/<case>/), from the study's parameters: the spec whose unit_key a
+/// finished result must carry to be reused.
+PatchUnitSpec study_unit_spec(const Parameters& study, const std::string& response_dir, const std::string& case_name,
+                              std::size_t facet, double initial_slope_deg, double slope_variation_deg);
+
+/// The finished result of `spec` for inputs `key`, from the patch store (store/<case>/patch_<facet>/,
+/// when `store` is not empty) or else from the run folder (spec.out_dir): how a study skips
+/// the patches finished earlier, in any session. False when neither holds it for that key.
+bool find_finished_patch(const std::string& store, const std::string& case_name, const PatchUnitSpec& spec,
+                         const std::string& key, PatchUnitResult* result);
 
 struct ResponseTable {
   std::string dir;                ///< the folder holding patches.csv, bins.csv, response.json

@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <functional>
 #include <map>
+#include <memory>
 
 #include "components/dem/patch_parameters.hpp"
 #include "components/dem/patch_unit.hpp"
@@ -141,6 +143,30 @@ Json dem_json(const std::vector<std::pair<std::string, std::string>>& dem) {
   return j;
 }
 
+/// A full-size patch runs for most of an hour: a line every 5 % with the time left (a patch
+/// resumed from its checkpoint starts part-way; the rate counts from there).
+std::function<void(double, const std::string&)> progress_every_5_percent(
+    const std::string& name, const std::function<void(const std::string&)>& log) {
+  struct State {
+    double wall_start = omp_get_wtime();
+    int reported = -1;
+    double first_fraction = -1;
+  };
+  auto st = std::make_shared<State>();
+  return [st, name, log](double fraction, const std::string& stage) {
+    if (st->first_fraction < 0) st->first_fraction = fraction;
+    const int step = static_cast<int>(fraction * 20.0);
+    if (step <= st->reported || fraction <= st->first_fraction) return;
+    st->reported = step;
+    const double wall = omp_get_wtime() - st->wall_start;
+    const double left = wall / (fraction - st->first_fraction) * (1.0 - fraction);
+    char line[200];
+    std::snprintf(line, sizeof line, "%s: %.0f %% (%s), %.1f min, ~%.0f min left", name.c_str(), 100.0 * fraction,
+                  stage.c_str(), wall / 60.0, std::max(0.0, left / 60.0));
+    log(line);
+  };
+}
+
 TableRun response_stage(const std::string& root, const std::vector<StudyCase>& cases, const Parameters& params,
                         const RunContext& ctx, const std::function<void(const std::string&)>& log) {
   const auto dem = dem_parameters(params);
@@ -194,17 +220,11 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
   fs::create_directories(dir + "/units");
   dem::PatchProtocol protocol = patch_protocol_from(params, dir);
   protocol.threads = 1;  // units are the parallel grain here; results do not depend on it
+  auto case_of = [&](std::size_t k) -> const std::string& { return cases[where[k].case_index].name; };
+  auto unit_name = [&](std::size_t k) { return "patch " + case_of(k) + "/" + std::to_string(where[k].facet); };
   auto spec_of = [&](std::size_t k) {
-    const PoolEntry& e = where[k];
-    PatchUnitSpec spec;
-    spec.protocol = protocol;
-    spec.facet = e.facet;
-    spec.out_dir = dir + "/units/" + cases[e.case_index].name;
-    spec.snapshot_interval = params.real("snapshot_interval");
-    spec.top_layer_factor = params.real("top_layer");
-    spec.initial_slope_deg = pool[k].initial_slope_deg;
-    spec.max_slope_change_deg = pool[k].slope_variation_deg;
-    return spec;
+    return study_unit_spec(params, dir, case_of(k), where[k].facet, pool[k].initial_slope_deg,
+                           pool[k].slope_variation_deg);
   };
 
   std::vector<ResponsePatch> patches;
@@ -228,11 +248,8 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
     std::vector<std::string> keys(units.size());
     for (std::size_t u = 0; u < units.size(); ++u) keys[u] = unit_key(spec_of(units[u]), history.at(units[u]));
     // A unit is finished when the store or the run folder holds its result for these inputs.
-    auto store_of = [&](std::size_t k) { return set.patch_store + "/" + cases[where[k].case_index].name; };
     auto result_of = [&](std::size_t u, PatchUnitResult* res) {
-      const PatchUnitSpec spec = spec_of(units[u]);
-      return (!set.patch_store.empty() && read_patch_result(store_of(units[u]), spec.facet, keys[u], res)) ||
-             read_patch_result(spec.out_dir, spec.facet, keys[u], res);
+      return find_finished_patch(set.patch_store, case_of(units[u]), spec_of(units[u]), keys[u], res);
     };
     auto finished = [&](std::size_t u) {
       PatchUnitResult done;
@@ -279,33 +296,13 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
           [&](std::size_t i) {
             const std::size_t k = units[batch[i]];
             const PatchUnitSpec spec = spec_of(k);
-            // A full-size patch runs for most of an hour: say how far it is every 5 %.
             dem::PatchCallbacks cb;
-            const std::string name = "patch " + cases[where[k].case_index].name + "/" + std::to_string(spec.facet);
-            const double wall_start = omp_get_wtime();
-            int reported = -1;
-            double first_fraction = -1;  // a patch resumed from its checkpoint starts part-way
-            if (!ctx.quiet)
-              cb.progress = [&](double fraction, const std::string& stage) {
-                if (first_fraction < 0) first_fraction = fraction;
-                const int step = static_cast<int>(fraction * 20.0);
-                if (step <= reported || fraction <= first_fraction) return;
-                reported = step;
-                const double wall = omp_get_wtime() - wall_start;
-                char line[200];
-                std::snprintf(line, sizeof line, "%s: %.0f %% (%s), %.1f min, ~%.0f min left", name.c_str(),
-                              100.0 * fraction, stage.c_str(), wall / 60.0, std::max(0.0, wall / (fraction - first_fraction) * (1.0 - fraction) / 60.0));
-                log(line);
-              };
+            if (!ctx.quiet) cb.progress = progress_every_5_percent(unit_name(k), log);
             run_patch_unit(spec, history.at(k), cb);
             if (!set.patch_store.empty())
-              store_patch(patch_dir(spec.out_dir, spec.facet), patch_dir(store_of(k), spec.facet));
+              store_patch(patch_dir(spec.out_dir, spec.facet), patch_dir(set.patch_store + "/" + case_of(k), spec.facet));
           },
-          [&](std::size_t i) {
-            const PoolEntry& e = where[units[batch[i]]];
-            return "patch " + cases[e.case_index].name + "/" + std::to_string(e.facet);
-          },
-          wo);
+          [&](std::size_t i) { return unit_name(units[batch[i]]); }, wo);
       run.computed += rep.ran;
       if (!rep.errors.empty())
         throw RunError("study: " + std::to_string(rep.errors.size()) + " of " + std::to_string(batch.size()) +
