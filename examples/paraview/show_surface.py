@@ -8,10 +8,13 @@ max_slope_change_deg, time_of_max_change_s, expected_resurfacing_pct, regional_s
 ParaView is not a tidesurf dependency (Debian's python3-paraview conflicts with libvtk9-dev, which
 the build needs): install it on the machine where you look at results.
 """
+import os
 import sys
 
-from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetColorTransferFunction, Render,
-                             ResetCamera, SaveScreenshot, Show, XMLPolyDataReader)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import tidesurf_views  # noqa: E402
+from paraview.simple import (ColorBy, GetActiveViewOrCreate, GetColorTransferFunction, GetScalarBar,  # noqa: E402
+                             Render, ResetCamera, SaveScreenshot, Show, XMLPolyDataReader)
 
 
 def main():
@@ -28,6 +31,7 @@ def main():
         rng = reader.CellData[array].GetRange()
         m = max(abs(rng[0]), abs(rng[1]))
         lut.RescaleTransferFunction(-m, m)
+    GetScalarBar(lut, view).Title = tidesurf_views.title(array)  # the unit from the name's suffix
     display.SetScalarBarVisibility(view, True)
     ResetCamera(view)
     Render(view)

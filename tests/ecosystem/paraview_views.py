@@ -1,0 +1,115 @@
+"""The ParaView views of examples/paraview find their data: a tiny swept study with a slope
+series and particle snapshots is run, tidesurf_views.find_views lists its standard views, and
+each is opened with VTK's own Python reader (python3-vtk9; pvpython is not installable beside
+libvtk9-dev): the file reads, the array is there with the right association and finite values,
+the colour-bar title carries the unit, a series has increasing time steps.
+
+    python3 tests/ecosystem/paraview_views.py SOURCE_DIR TIDESURF_BINARY WORK_DIR
+Exit 77 (skipped) without VTK's Python module.
+"""
+import math
+import os
+import shutil
+import subprocess
+import sys
+
+try:
+    import vtk
+except ImportError:
+    print("SKIP: VTK's Python module is missing (Debian: python3-vtk9, installed by scripts/setup)")
+    sys.exit(77)
+
+src, binary, work = sys.argv[1:4]
+sys.path.insert(0, os.path.join(src, "examples", "paraview"))
+import tidesurf_views  # noqa: E402
+
+shutil.rmtree(work, ignore_errors=True)
+os.makedirs(work)
+scenario = os.path.join(work, "tiny.yaml")
+with open(scenario, "w") as f:
+    f.write("""time: {start: -0.15 h, stop: 0 h, sync: 60 s}
+components:
+  body: {type: body.shape, file: %s/data/shapes/apophis_brozovic2018.obj}
+  gravity: {type: gravity.point_mass}
+  earth: {type: ephemeris.hyperbola, perigee_radius: 3 R_earth}
+  spin: {type: spin.cvode, orientation: {earth_axis: x}}
+  surface: {type: surface.acceleration}
+  study:
+    type: study.resurfacing
+    patches: 3
+    particles: 50
+    box: 1.2 m
+    tilt_time: 0.003 h
+    settle_time: 0.003 h
+    expected_speed: 0.001 m/s
+    record_interval: 120 s
+    snapshot_interval: 120 s
+    unit_threads: 1
+    cache_dir: %s/beds
+  map: {type: output.vtk_surface, series: true}
+outputs: [study, map]
+sweep:
+  cases:
+    x: {components.spin.orientation: {earth_axis: x}}
+    y: {components.spin.orientation: {earth_axis: y}}
+""" % (src, work))
+run_dir = os.path.join(work, "run")
+done = subprocess.run([binary, "run", scenario, "--out", run_dir, "--quiet"], capture_output=True, text=True)
+if done.returncode != 0:
+    print(done.stdout + done.stderr)
+    sys.exit("FAIL: the tiny study did not run (exit %d)" % done.returncode)
+
+failures = []
+
+
+def check(ok, what):
+    if not ok:
+        failures.append(what)
+    print(("ok   " if ok else "FAIL ") + what)
+
+
+def read_vtp(path):
+    reader = vtk.vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+views = tidesurf_views.find_views(run_dir)
+names = [v.name for v in views]
+print("views: " + "; ".join(repr(v) for v in views))
+for wanted in ("probability of >= 3 % resurfacing over orientations", "slope change", "expected resurfacing",
+               "slope variation over time", "a patch's grains over time"):
+    check(wanted in names, "the run folder gives the view '%s'" % wanted)
+
+for view in views:
+    check("(" in view.title and view.title.endswith(")"), "%s: colour-bar title '%s' has a unit" % (view.name, view.title))
+    files = [(0.0, view.path)]
+    if view.series:
+        files = tidesurf_views.pvd_steps(view.path)
+        times = [t for t, _ in files]
+        check(len(files) >= 2 and all(b > a for a, b in zip(times, times[1:])),
+              "%s: %d time steps, increasing (%s .. %s s)" % (view.name, len(files), times[0], times[-1]))
+    for t, path in ([files[0], files[-1]] if view.series else files):
+        data = read_vtp(path)
+        fields = data.GetCellData() if view.association == "CELLS" else data.GetPointData()
+        array = fields.GetArray(view.array)
+        check(array is not None, "%s: %s in %s" % (view.name, view.array, os.path.relpath(path, run_dir)))
+        if array is None:
+            continue
+        values = [array.GetValue(i) for i in range(array.GetNumberOfTuples() * array.GetNumberOfComponents())]
+        check(len(values) > 0 and all(math.isfinite(x) for x in values),
+              "%s: %d finite values at t = %g s" % (view.name, len(values), t))
+
+# The slope-change map has signed, non-constant values (a view of zeros would say nothing).
+change = [v for v in views if v.name == "slope change"]
+if change:
+    a = read_vtp(change[0].path).GetCellData().GetArray("max_slope_change_deg")
+    lo, hi = a.GetRange()
+    check(lo < 0 < hi, "slope change spans %.3g .. %.3g deg (both signs)" % (lo, hi))
+check(tidesurf_views.title("max_slope_change_deg") == "max slope change (deg)", "title() of max_slope_change_deg")
+check(tidesurf_views.title("potential_m2ps2") == "potential (m^2/s^2)", "title() picks the longest unit suffix")
+
+if failures:
+    sys.exit("FAIL: %d of the checks above" % len(failures))
+print("PASS: %d standard views, each read with VTK's reader" % len(views))
