@@ -1,7 +1,7 @@
 // Accuracy against speed of the self-gravity models on Apophis: slope error of the point mass
 // and of mascons (N = 1e3, 1e4, 1e5) against the polyhedron at all 3996 facet centroids.
 // Apophis at 2000 kg/m^3 spinning uniformly about body z with period 30.6 h; slope =
-// acos(-n . a_hat), a = a_g - w x (w x r) (DESIGN.md, no tide). Prints a markdown table.
+// acos(-n . a_hat), a = a_g - w x (w x r) (docs/design.md, no tide). Prints a markdown table.
 // Run: build/<dir>/bench/gravity_accuracy
 #include <omp.h>
 

@@ -26,7 +26,7 @@ components:
     type: body.shape
     file: ../data/shapes/apophis_brozovic2018.obj   # Brozovic et al. 2018 radar model, 3996 facets, km
     unit: 1 km
-    # Uniform bulk density 2000 kg/m^3 (2 g/cm^3). DESIGN.md gives none for the body (its 2.2 g/cm^3 is
+    # Uniform bulk density 2000 kg/m^3 (2 g/cm^3). docs/design.md gives none for the body (its 2.2 g/cm^3 is
     # the DEM bed's); slopes scale with it through the gravity/rotation/tide balance.
     density: 2000 kg/m^3
 

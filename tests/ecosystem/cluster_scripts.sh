@@ -8,30 +8,7 @@ set -euo pipefail
 src=$1 bin=$2 work=$3
 command -v mpirun >/dev/null || { echo "SKIP: mpirun not installed (scripts/setup installs openmpi-bin)"; exit 77; }
 rm -rf "$work" && mkdir -p "$work/bin"
-cat > "$work/tiny.yaml" <<YAML
-time: {start: -0.15 h, stop: 0 h, sync: 60 s}
-components:
-  body: {type: body.shape, file: $src/data/shapes/apophis_brozovic2018.obj}
-  gravity: {type: gravity.point_mass}
-  earth: {type: ephemeris.hyperbola, perigee_radius: 3 R_earth}
-  spin: {type: spin.cvode, orientation: {earth_axis: x}}
-  surface: {type: surface.acceleration}
-  study:
-    type: study.resurfacing
-    patches: 3
-    particles: 50
-    box: 1.2 m
-    tilt_time: 0.003 h
-    settle_time: 0.003 h
-    expected_speed: 0.001 m/s
-    record_interval: 120 s
-    cache_dir: $work/beds
-outputs: [study]
-sweep:
-  cases:
-    x: {components.spin.orientation: {earth_axis: x}}
-    y: {components.spin.orientation: {earth_axis: y}}
-YAML
+sed "s|@SRC@|$src|g; s|@WORK@|$work|g" "$src/tests/ecosystem/tiny_study.yaml" > "$work/tiny.yaml"
 fail() { echo "FAIL: $*"; exit 1; }
 # Each launch gets 5 minutes (a tiny study takes seconds): a hung rank fails the test with
 # its log instead of running into ctest's timeout with nothing printed.

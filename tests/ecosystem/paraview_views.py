@@ -26,35 +26,16 @@ import tidesurf_views  # noqa: E402
 shutil.rmtree(work, ignore_errors=True)
 os.makedirs(work)
 scenario = os.path.join(work, "tiny.yaml")
+with open(os.path.join(src, "tests", "ecosystem", "tiny_study.yaml")) as f:
+    text = f.read().replace("@SRC@", src).replace("@WORK@", work)
 with open(scenario, "w") as f:
-    f.write("""time: {start: -0.15 h, stop: 0 h, sync: 60 s}
-components:
-  body: {type: body.shape, file: %s/data/shapes/apophis_brozovic2018.obj}
-  gravity: {type: gravity.point_mass}
-  earth: {type: ephemeris.hyperbola, perigee_radius: 3 R_earth}
-  spin: {type: spin.cvode, orientation: {earth_axis: x}}
-  surface: {type: surface.acceleration}
-  study:
-    type: study.resurfacing
-    patches: 3
-    particles: 50
-    box: 1.2 m
-    tilt_time: 0.003 h
-    settle_time: 0.003 h
-    expected_speed: 0.001 m/s
-    record_interval: 120 s
-    snapshot_interval: 120 s
-    unit_threads: 1
-    cache_dir: %s/beds
-  map: {type: output.vtk_surface, series: true}
-outputs: [study, map]
-sweep:
-  cases:
-    x: {components.spin.orientation: {earth_axis: x}}
-    y: {components.spin.orientation: {earth_axis: y}}
-""" % (src, work))
+    f.write(text)
+# The views need particle snapshots and the surface map with its slope series.
+sets = ["components.study.snapshot_interval=120 s", "components.study.unit_threads=1",
+        "components.map.type=output.vtk_surface", "components.map.series=true", "outputs=[study, map]"]
 run_dir = os.path.join(work, "run")
-done = subprocess.run([binary, "run", scenario, "--out", run_dir, "--quiet"], capture_output=True, text=True)
+done = subprocess.run([binary, "run", scenario, "--out", run_dir, "--quiet"] + [a for v in sets for a in ("--set", v)],
+                      capture_output=True, text=True)
 if done.returncode != 0:
     print(done.stdout + done.stderr)
     sys.exit("FAIL: the tiny study did not run (exit %d)" % done.returncode)
