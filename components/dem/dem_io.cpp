@@ -20,7 +20,7 @@ namespace tidesurf::dem {
 
 namespace {
 constexpr char kMagic[17] = "TIDESURF-DEM-BED";
-constexpr std::uint32_t kVersion = 4;  // 3: frozen flags and skipped time; 4: contact law
+constexpr std::uint32_t kVersion = 5;  // 3: frozen flags and skipped time; 4: contact law; 5: active set
 
 /// A pair as stored: the cached per-pair constants are recomputed on load.
 struct PairRecord {
@@ -154,6 +154,7 @@ void DemSystem::save(const std::string& path) const {
   w.vec(rec); w.vec(pairs_.history); w.vec(pairs_.touching);
   w.vec(floor_hist_); w.vec(floor_touch_);
   w.vec(p_.frozen); w.put(skipped_time_);
+  w.vec(asleep_); w.vec(rest_checks_); w.put(slept_grain_steps_);
 
   const std::string tmp = private_temp_path(path);  // beds live in caches shared by ranks
   {
@@ -234,6 +235,14 @@ DemSystem DemSystem::load(const std::string& path) {
     s.skipped_time_ = r.get<double>();
   } else {
     s.p_.frozen.assign(n, 0);
+  }
+  if (ver >= 5) {
+    r.vec(s.asleep_, n);
+    r.vec(s.rest_checks_, n);
+    s.slept_grain_steps_ = r.get<std::int64_t>();
+  } else {
+    s.asleep_.assign(n, 0);
+    s.rest_checks_.assign(n, 0);
   }
   if (r.pos != buf.size())
     throw DemFileError("DEM bed file " + path + ": " + std::to_string(buf.size() - r.pos) +

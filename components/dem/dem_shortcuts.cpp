@@ -44,6 +44,95 @@ std::size_t DemSystem::freeze_below(double z) {
   return count;
 }
 
+void DemSystem::set_active_set(const ActiveSet& a) {
+  auto bad = [](const std::string& what) { throw std::invalid_argument("active set: " + what); };
+  if (!(a.sleep_speed >= 0)) bad("sleep_speed must be >= 0 m/s (0 = off)");
+  if (a.enabled()) {
+    if (!(a.sleep_acceleration > 0)) bad("sleep_acceleration must be > 0 (a fraction of |g|)");
+    if (!(a.wake_acceleration > a.sleep_acceleration))
+      bad("wake_acceleration (" + std::to_string(a.wake_acceleration) + " of |g|) must exceed sleep_acceleration (" +
+          std::to_string(a.sleep_acceleration) + "), or a grain would wake as soon as it slept");
+    if (a.sleep_checks < 1) bad("sleep_checks must be >= 1");
+    if (a.check_interval < 1) bad("check_interval must be >= 1 step");
+  }
+  if (!a.enabled()) {  // every sleeper wakes with the force it kept
+    std::fill(asleep_.begin(), asleep_.end(), 0);
+    std::fill(rest_checks_.begin(), rest_checks_.end(), 0);
+  }
+  active_ = a;
+}
+
+std::size_t DemSystem::asleep_count() const {
+  std::size_t c = 0;
+  for (auto f : asleep_) c += f;
+  return c;
+}
+
+namespace {
+/// |F/m + g (+ g_self)| of grain k.
+double imbalance_of(const Particles& p, std::size_t k, const Vec3& g, const std::vector<double>& sgx,
+                    const std::vector<double>& sgy, const std::vector<double>& sgz) {
+  const double im = 1.0 / p.mass[k];
+  double ax = p.fx[k] * im + g.x(), ay = p.fy[k] * im + g.y(), az = p.fz[k] * im + g.z();
+  if (!sgx.empty()) ax += sgx[k], ay += sgy[k], az += sgz[k];
+  return std::sqrt(ax * ax + ay * ay + az * az);
+}
+}  // namespace
+
+bool DemSystem::rests_now(std::size_t k) const {
+  const double R = p_.radius[k], v2 = active_.sleep_speed * active_.sleep_speed;
+  const double vt = p_.vx[k] * p_.vx[k] + p_.vy[k] * p_.vy[k] + p_.vz[k] * p_.vz[k];
+  const double vr = R * R * (p_.wx[k] * p_.wx[k] + p_.wy[k] * p_.wy[k] + p_.wz[k] * p_.wz[k]);
+  return vt < v2 && vr < v2 &&
+         imbalance_of(p_, k, g_last_, sgx_, sgy_, sgz_) < active_.sleep_acceleration * g_last_.norm();
+}
+
+void DemSystem::wake_touched_sleepers() {
+  // Every step: a sleeper touching an awake grain that does not rest (it moves, or it pushes
+  // against the sleeper and is out of balance) wakes now. It feels the new contact one step
+  // late (its force of this step was not summed): a 1/N error in that collision's impulse.
+  const std::size_t np = pairs_.size();
+  for (std::size_t q = 0; q < np; ++q) {
+    if (!pairs_.touching[q]) continue;
+    const std::size_t i = static_cast<std::size_t>(pairs_.pairs[q].i), j = static_cast<std::size_t>(pairs_.pairs[q].j);
+    if (asleep_[i] == asleep_[j]) continue;
+    const std::size_t sleeper = asleep_[i] ? i : j, other = asleep_[i] ? j : i;
+    if (p_.frozen[other] || p_.lofted[other] || rests_now(other)) continue;
+    asleep_[sleeper] = 0;
+    rest_checks_[sleeper] = 0;
+  }
+}
+
+void DemSystem::update_active_set() {
+  const std::size_t n = size();
+  const double g = g_last_.norm();
+  // The rest test of the awake grains (a failed one resets the count), the drive's wakes (it
+  // left a sleeper's balance), then the sleeps: the grains at rest for sleep_checks checks.
+  bool slept = false;
+  std::size_t sleepers = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (p_.lofted[k] || p_.frozen[k]) continue;
+    if (asleep_[k]) {
+      if (imbalance_of(p_, k, g_last_, sgx_, sgy_, sgz_) > active_.wake_acceleration * g) {
+        asleep_[k] = 0;
+        rest_checks_[k] = 0;
+      }
+    } else {
+      rest_checks_[k] = rests_now(k) ? rest_checks_[k] + 1 : 0;
+      if (rest_checks_[k] >= active_.sleep_checks) {
+        asleep_[k] = 1;
+        p_.vx[k] = p_.vy[k] = p_.vz[k] = p_.wx[k] = p_.wy[k] = p_.wz[k] = 0;
+        pvx_[k] = pvy_[k] = pvz_[k] = pwx_[k] = pwy_[k] = pwz_[k] = 0;
+        slept = true;
+      }
+    }
+    sleepers += asleep_[k];
+  }
+  slept_grain_steps_ += static_cast<std::int64_t>(sleepers) * active_.check_interval;
+  // The sleepers' (tiny) kinetic energy left by fiat, not through the contacts.
+  if (slept) restart_energy_account();
+}
+
 std::size_t DemSystem::frozen_count() const {
   std::size_t c = 0;
   for (auto f : p_.frozen) c += f;

@@ -155,6 +155,8 @@ DemSystem::DemSystem(const DemParams& params, const std::vector<double>& radii,
   c_ = derive_constants(params_, rmin, rmax, mmin, mmax);
   floor_hist_.assign(n, ContactHistory{{0, 0, 0}, {0, 0, 0}, 0});
   floor_touch_.assign(n, 0);
+  asleep_.assign(n, 0);
+  rest_checks_.assign(n, 0);
   accel_ = [](double) { return Vec3::Zero(); };
   rebuild();
   mark_reference();
@@ -232,12 +234,14 @@ void DemSystem::reset_clock(double t0) {
 void DemSystem::set_velocity(std::size_t i, const Vec3& v) {
   p_.vx[i] = v.x(); p_.vy[i] = v.y(); p_.vz[i] = v.z();
   pvx_[i] = v.x(); pvy_[i] = v.y(); pvz_[i] = v.z();
+  if (!asleep_.empty()) asleep_[i] = 0, rest_checks_[i] = 0;  // a grain set moving is awake
   restart_energy_account();
 }
 
 void DemSystem::set_spin(std::size_t i, const Vec3& w) {
   p_.wx[i] = w.x(); p_.wy[i] = w.y(); p_.wz[i] = w.z();
   pwx_[i] = w.x(); pwy_[i] = w.y(); pwz_[i] = w.z();
+  if (!asleep_.empty()) asleep_[i] = 0, rest_checks_[i] = 0;
   restart_energy_account();
 }
 
@@ -378,6 +382,8 @@ void DemSystem::reorder(const std::vector<std::size_t>& perm) {
   permute(p_.iy, perm);
   permute(p_.lofted, perm);
   permute(p_.frozen, perm);
+  permute(asleep_, perm);
+  permute(rest_checks_, perm);
   permute(floor_hist_, perm);
   permute(floor_touch_, perm);
   pairs_ = std::move(remapped);
@@ -416,6 +422,8 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
   row_sum_.resize(6 * static_cast<std::size_t>(n));
   double* row_sum = row_sum_.data();
   const std::size_t* row_start = pairs_.row_start.data();
+  const std::uint8_t* asleep = asleep_.data();
+  const bool sleeping = active_.enabled();
 #pragma omp parallel num_threads(nthreads)
   {
     // Each thread takes the pairs (rows) of a fixed contiguous share of the particles, so a
@@ -432,6 +440,8 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
     long na = q0;
     for (long q = q0; q < q1; ++q) {
       const int i = pr[q].i, j = pr[q].j;
+      // Two sleepers: nothing moves between them; the pair, its history and result wait.
+      if (sleeping && (asleep[i] & asleep[j])) continue;
       const double dx = x[j] + pr[q].sx - x[i], dy = y[j] + pr[q].sy - y[i], dz = z[j] - z[i];
       const double sumR = R[i] + R[j];
       const double r2 = dx * dx + dy * dy + dz * dz;
@@ -532,6 +542,7 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
     for (long b = 0; b < nb; ++b) {
       const long kend = std::min(n, (b + 1) * kBlock);
       for (long k = b * kBlock; k < kend; ++k) {
+        if (sleeping && asleep[k]) continue;  // held fixed, its force kept for the wake test
         if (p_.lofted[k] || p_.frozen[k]) {  // fixed: their forces move nothing
           p_.fx[k] = p_.fy[k] = p_.fz[k] = p_.tx[k] = p_.ty[k] = p_.tz[k] = 0;
           continue;
@@ -663,6 +674,9 @@ void DemSystem::step_once() {
   long newly_lofted = 0;
   Particles& p = p_;
   const double g0x = g_last_.x(), g0y = g_last_.y(), g0z = g_last_.z();
+  // Sleepers are held fixed only while the active set is on (a loaded file keeps its flags).
+  if (!active_.enabled() && awake_.size() != size()) awake_.assign(size(), 0);
+  const std::uint8_t* zz = active_.enabled() ? asleep_.data() : awake_.data();
   const KickDrift kd{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
                      p.wx.data(), p.wy.data(), p.wz.data(), pvx_.data(), pvy_.data(),
                      pvz_.data(), pwx_.data(), pwy_.data(), pwz_.data(), p.fx.data(),
@@ -680,13 +694,13 @@ void DemSystem::step_once() {
     // g++ 12 does not vectorise the loop.)
     const long k0 = b * kBlock;
     double fixed_flag[kBlock];
-    for (long k = k0; k < kend; ++k) fixed_flag[k - k0] = (p.lofted[k] | p.frozen[k]) ? 1.0 : 0.0;
+    for (long k = k0; k < kend; ++k) fixed_flag[k - k0] = (p.lofted[k] | p.frozen[k] | zz[k]) ? 1.0 : 0.0;
     if (sg)
       kick_drift<true>(kd, k0, kend, fixed_flag, dt, g0x, g0y, g0z);
     else
       kick_drift<false>(kd, k0, kend, fixed_flag, dt, g0x, g0y, g0z);
     for (long k = k0; k < kend; ++k) {
-      if (p.lofted[k] || p.frozen[k]) continue;
+      if (p.lofted[k] || p.frozen[k] || zz[k]) continue;
       P[0] += p.mass[k] * p.vx[k]; P[1] += p.mass[k] * p.vy[k]; P[2] += p.mass[k] * p.vz[k];
       if (sg) Wsg += p.mass[k] * (p.vx[k] * sgx_[k] + p.vy[k] * sgy_[k] + p.vz[k] * sgz_[k]);
       const double ddx = p.x[k] - xref_[k], ddy = p.y[k] - yref_[k], ddz = p.z[k] - zref_[k];
@@ -725,6 +739,10 @@ void DemSystem::step_once() {
   work_abs_ += std::fabs(dW);
   g_last_ = g;
   if (max_overlap_ > params_.overlap_stop_fraction) overlap_failure();
+  if (active_.enabled()) {
+    wake_touched_sleepers();
+    if (nstep_ % active_.check_interval == 0) update_active_set();
+  }
   if (nstep_ % params_.energy_check_interval == 0) check_energy();
   if (threads_ == 0 && size() >= 2048) tuner_.step_done();
 }

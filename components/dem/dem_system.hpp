@@ -59,6 +59,26 @@ struct QuiescentSkip {
   double scan_step = 1.0;          ///< s, resolution of the search for the wake time
 };
 
+/// Shortcut "active set" (island sleeping, as rigid-body engines do it, written for a granular
+/// bed): a grain at rest for `sleep_checks` consecutive checks falls asleep. A sleeper is held
+/// fixed, an obstacle to the others like a frozen grain, but its contacts and their spring
+/// histories stay in the pair list untouched (pairs of two sleepers are not evaluated), its
+/// velocity is zeroed and its last contact force is kept. It wakes when the drive moves away
+/// from that balance (|F/m + g(t)| above wake_acceleration |g|), or when it touches an awake
+/// grain that failed the rest test at that check (moving, or pushed against it). "At rest" is
+/// the quiescent skip's test per grain: slower than sleep_speed (translation and R|w|) and
+/// |F/m + g| below sleep_acceleration |g|. Checks run every check_interval steps on the step
+/// count, so a resumed run decides the same; the flags are in checkpoints. Off by default; its
+/// error is measured against full runs before it is used (docs/accuracy-vs-speed.md).
+struct ActiveSet {
+  double sleep_speed = 0.0;          ///< m/s; 0 = off
+  double sleep_acceleration = 1e-3;  ///< fraction of |g|
+  double wake_acceleration = 1e-2;   ///< fraction of |g|, > sleep_acceleration (hysteresis)
+  long sleep_checks = 5;             ///< consecutive checks at rest before a grain sleeps, >= 1
+  long check_interval = 10;          ///< steps between checks, >= 1
+  bool enabled() const { return sleep_speed > 0; }
+};
+
 class DemSystem {
  public:
   /// External acceleration (m/s^2, patch frame) as a function of the simulation time (s).
@@ -99,6 +119,10 @@ class DemSystem {
   /// Enables (wake_change > 0) or disables the quiescent-skip shortcut of advance_to().
   /// Throws std::invalid_argument for inconsistent options. Not stored in files.
   void set_quiescent_skip(const QuiescentSkip& q);
+  /// Enables (sleep_speed > 0) or disables the active set; disabling wakes every sleeper.
+  /// Throws std::invalid_argument for inconsistent options. Not stored in files (the flags are).
+  void set_active_set(const ActiveSet& a);
+  const ActiveSet& active_set() const { return active_; }
   /// Freezes every particle whose centre is below z (m): the frozen substrate shortcut. Frozen
   /// grains stay where they are with zero velocity, act as fixed obstacles, and their mutual
   /// pairs leave the neighbour list. Irreversible; stored in checkpoints. Returns the count.
@@ -139,6 +163,7 @@ class DemSystem {
   Vec3 spin(std::size_t i) const { return {p_.wx[i], p_.wy[i], p_.wz[i]}; }
   double radius(std::size_t i) const { return p_.radius[i]; }
   double mass(std::size_t i) const { return p_.mass[i]; }
+  /// Sets a grain moving (and wakes it, when the active set had it asleep).
   void set_velocity(std::size_t i, const Vec3& v);
   void set_spin(std::size_t i, const Vec3& w);
   /// Unwrapped displacement since the last mark_reference() (construction by default).
@@ -156,6 +181,11 @@ class DemSystem {
   std::size_t pair_list_size() const { return pairs_.size(); }
   std::size_t lofted_count() const;
   std::size_t frozen_count() const;
+  std::size_t asleep_count() const;  ///< grains asleep now (active set)
+  bool asleep(std::size_t i) const { return !asleep_.empty() && asleep_[i] != 0; }
+  /// Grain-steps not integrated because the grain slept, since construction (counted at each
+  /// check as sleepers x check_interval): the active set's saving.
+  std::int64_t slept_grain_steps() const { return slept_grain_steps_; }
   /// Simulated time skipped by the quiescent-skip shortcut since construction, s.
   double skipped_time() const { return skipped_time_; }
   /// How far the bed is from rest (QuiescentSkip): the fastest grain and the median imbalance.
@@ -229,6 +259,17 @@ class DemSystem {
   /// The rest test of QuiescentSkip on a measured state.
   bool rests(const RestState& r) const;
   double skipped_time_ = 0;
+  ActiveSet active_;
+  std::vector<std::uint8_t> asleep_;       // 1: asleep (active set); in checkpoints
+  std::vector<std::int32_t> rest_checks_;  // consecutive checks at rest; in checkpoints
+  std::vector<std::uint8_t> awake_;        // all zero: the flags step_once uses when the set is off
+  std::int64_t slept_grain_steps_ = 0;
+  /// One check of the active set: rest tests, the drive's wakes, then sleeps.
+  void update_active_set();
+  /// Every step: sleepers touching an awake grain that does not rest wake.
+  void wake_touched_sleepers();
+  /// The rest test of one awake grain (speed and |F/m + g| against the active set's limits).
+  bool rests_now(std::size_t k) const;
   std::vector<double> scratch_;  // per-block momentum partial sums of a step
   std::vector<std::int32_t> overlapping_;  // compute_forces: indices of the overlapping pairs
   std::vector<double> row_sum_;  // compute_forces: 6 per particle, force and torque of its rows

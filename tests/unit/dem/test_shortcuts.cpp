@@ -196,3 +196,149 @@ TEST(DemShortcuts, FrozenSubstrateHoldsStillAndCarriesTheGrainsAbove) {
   std::remove(path.c_str());
   EXPECT_EQ(back.frozen_count(), nf);
 }
+
+// ---- active set (island sleeping) ----
+namespace {
+ActiveSet sleeping(double speed, double rest_acc, double wake_acc, long checks = 3, long interval = 10) {
+  ActiveSet a;
+  a.sleep_speed = speed;
+  a.sleep_acceleration = rest_acc;
+  a.wake_acceleration = wake_acc;
+  a.sleep_checks = checks;
+  a.check_interval = interval;
+  return a;
+}
+
+DemSystem settled_column(const std::string& name) {
+  DemSystem s = tidesurf::dem::testing::random_column(150, 3, 0.5);
+  s.set_acceleration([](double) { return Vec3(0, 0, -2.0); });
+  s.advance_to(4.0);  // fallen and mostly settled (as in the frozen-substrate test)
+  const std::string path = ::testing::TempDir() + name;
+  s.save(path);
+  DemSystem back = DemSystem::load(path);
+  std::remove(path.c_str());
+  back.set_acceleration([](double) { return Vec3(0, 0, -2.0); });
+  return back;
+}
+
+double max_distance(const DemSystem& a, const DemSystem& b) {
+  double d = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) d = std::max(d, (a.position(i) - b.position(i)).norm());
+  return d;
+}
+}  // namespace
+
+// A settled column under a constant drive falls asleep grain by grain and stays where the full
+// computation keeps it; the saving is counted.
+TEST(ActiveSet, ARestingColumnFallsAsleepAndStaysWhereTheFullRunKeepsIt) {
+  DemSystem full = settled_column("active_rest_a.bin");
+  DemSystem fast = settled_column("active_rest_b.bin");
+  fast.set_active_set(sleeping(2e-3, 2e-2, 2e-1));
+  full.advance_to(8.0);
+  fast.advance_to(8.0);
+  const double steps = static_cast<double>(fast.steps_taken());
+  const double slept = static_cast<double>(fast.slept_grain_steps());
+  std::printf("asleep at the end %zu of %zu; grain-steps slept %.0f of %.0f (%.0f %%); largest position "
+              "difference from the full run %.3g m\n",
+              fast.asleep_count(), fast.size(), slept, 150.0 * (steps - 4.0 / fast.dt()),
+              100.0 * slept / (150.0 * (8.0 - 4.0) / fast.dt()), max_distance(full, fast));
+  EXPECT_GT(fast.asleep_count(), fast.size() / 2);
+  EXPECT_GT(slept, 0.3 * 150.0 * (8.0 - 4.0) / fast.dt());
+  EXPECT_LT(max_distance(full, fast), 2e-3);  // 4 % of the smallest radius (0.05 m)
+}
+
+// A sleeper hit by a moving grain wakes at the first touching step and takes the impulse: it
+// feels the contact one step late (N = 30 steps per collision), so how far it is pushed is
+// within a few % of the full run's (1.116 against 1.134 mm measured).
+TEST(ActiveSet, ASleeperHitByAMovingGrainWakesAndTakesTheImpulse) {
+  const DemParams p = floor_params();
+  auto pair_on_floor = [&]() {
+    DemSystem probe(p, {kR}, {Vec3(1, 1, kR)}, kRho);
+    const double x0 = probe.mass(0) * kG / probe.k_n();
+    DemSystem s(p, {kR, kR}, {Vec3(1.0, 1, kR - x0), Vec3(1.0 + 2 * kR + 0.002, 1, kR - x0)}, kRho);
+    s.set_acceleration([](double) { return Vec3(0, 0, -kG); });
+    s.advance_to(1.0);  // both at rest on the floor
+    return s;
+  };
+  DemSystem full = pair_on_floor(), fast = pair_on_floor();
+  fast.set_active_set(sleeping(1e-3, 1e-2, 1e-1, 3, 10));
+  fast.advance_to(1.5);
+  ASSERT_TRUE(fast.asleep(0));
+  // 2 mm apart: the rolling resistance (mu_r beta g ~ 0.7 m/s^2) stops the mover in ~7 mm.
+  for (DemSystem* s : {&full, &fast}) s->set_velocity(1, Vec3(-0.1, 0, 0));
+  bool woke = false;
+  for (int k = 0; k < 200; ++k) {  // 20 s: the mover rolls into the sleeper
+    full.advance_to(full.time() + 0.1);
+    fast.advance_to(fast.time() + 0.1);
+    woke = woke || (!fast.asleep(0) && fast.velocity(0).norm() > 1e-3);
+  }
+  EXPECT_TRUE(woke) << "the hit grain never woke and moved";
+  const double vf = full.unwrapped_position(0).x() - 1.0, va = fast.unwrapped_position(0).x() - 1.0;
+  std::printf("hit grain's travel: full %.4g m, active set %.4g m\n", vf, va);
+  ASSERT_LT(vf, -5e-4) << "the full run's grain moved (the test needs a collision)";
+  EXPECT_NEAR(va, vf, 0.1 * std::fabs(vf));
+}
+
+// Under a slowly rising slope a sleeping sphere wakes when the drive leaves its balance and
+// starts to roll at the rolling-cap angle, late by at most the time the tilt takes to turn
+// wake_acceleration rad plus the check delays.
+TEST(ActiveSet, TheDriveWakesASleeperAndTheRollingOnsetIsKept) {
+  const double theta_c = std::atan(floor_params().mu_r * floor_params().beta);
+  const double theta_max = theta_c + 3 * kDeg, ramp = 300.0, chunk = 0.5;
+  DemSystem full = tilting_sphere(theta_max, ramp);
+  const double t_full = onset_time(full, ramp + 10, chunk, 2e-3);
+  DemSystem fast = tilting_sphere(theta_max, ramp);
+  const ActiveSet a = sleeping(1e-4, 1e-4, 1e-3, 3, 50);
+  fast.set_active_set(a);
+  const double t_fast = onset_time(fast, ramp + 10, chunk, 2e-3);
+  const double lag = ramp / theta_max * a.wake_acceleration + 2 * chunk +
+                     a.check_interval * a.sleep_checks * fast.dt();
+  std::printf("rolling onset: full %.2f s, active set %.2f s (allowed lag %.2f s); grain-steps slept %lld of %lld\n",
+              t_full, t_fast, lag, static_cast<long long>(fast.slept_grain_steps()),
+              static_cast<long long>(fast.steps_taken()));
+  ASSERT_GT(t_full, 0);
+  EXPECT_GE(t_fast, t_full - chunk);
+  EXPECT_LE(t_fast, t_full + lag);
+  // Each wake (every 1e-3 rad of tilt, ~0.4 s here) costs the rest and sleep checks (150 steps)
+  // and the ringing of the step: about half the steps are slept (0.48 measured).
+  EXPECT_GT(fast.slept_grain_steps(), fast.steps_taken() / 3) << "the sphere slept through much of the wait";
+}
+
+TEST(ActiveSet, ResumesBitIdenticallyAndDoesNotDependOnTheThreadCount) {
+  const ActiveSet a = sleeping(2e-3, 2e-2, 2e-1);
+  DemSystem straight = settled_column("active_resume_a.bin");
+  straight.set_active_set(a);
+  straight.advance_to(6.0);
+  DemSystem first = settled_column("active_resume_b.bin");
+  first.set_active_set(a);
+  first.set_threads(2);
+  first.advance_to(5.1);
+  const std::string path = ::testing::TempDir() + "active_resume.bin";
+  first.save(path);
+  DemSystem resumed = DemSystem::load(path);
+  std::remove(path.c_str());
+  resumed.set_acceleration([](double) { return Vec3(0, 0, -2.0); });
+  resumed.set_active_set(a);
+  resumed.advance_to(6.0);
+  ASSERT_GT(straight.asleep_count(), 0u);
+  EXPECT_EQ(straight.asleep_count(), resumed.asleep_count());
+  EXPECT_EQ(straight.slept_grain_steps(), resumed.slept_grain_steps());
+  EXPECT_EQ(straight.steps_taken(), resumed.steps_taken());
+  for (std::size_t i = 0; i < straight.size(); ++i) {
+    const Vec3 x = straight.position(i), y = resumed.position(i);
+    ASSERT_EQ(std::memcmp(x.data(), y.data(), sizeof(double) * 3), 0) << "grain " << i;
+  }
+}
+
+TEST(ActiveSet, InconsistentOptionsAreRefused) {
+  DemSystem s = tilting_sphere(10 * kDeg, 1.0);
+  try {
+    s.set_active_set(sleeping(1e-3, 1e-2, 1e-2));
+    FAIL() << "accepted wake_acceleration = sleep_acceleration";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("must exceed sleep_acceleration"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(s.set_active_set(sleeping(1e-3, 1e-2, 1e-1, 0)), std::invalid_argument);
+  EXPECT_THROW(s.set_active_set(sleeping(1e-3, 1e-2, 1e-1, 3, 0)), std::invalid_argument);
+  EXPECT_NO_THROW(s.set_active_set(sleeping(0, 0, 0, 0, 0)));  // off: other fields are not checked
+}
