@@ -10,13 +10,15 @@
 # all stated:
 #   - window -1.5 h .. +0.5 h around perigee (the seed finds motion mostly in the last half hour
 #     before perigee), 60 s sync;
-#   - one table of 24 patches (the 8 per orientation this scenario ran before the shared table)
-#     instead of 655; 150 spheres in a 1.5 m box instead of 7141 in 8 m;
+#   - one table of 48 patches instead of 655: one in each of the 44 bins the three orientations
+#     occupy, and a second in the 4 largest (24 patches left most bins empty, the steep ones
+#     included: docs/performance.md "The quick study"); 150 spheres in a 1.5 m box instead of
+#     7141 in 8 m;
 #   - tilt and settle 0.05 h each instead of 4 h and 2 h; a softer contact (expected speed
 #     0.002 m/s: k_n 100 times lower, dt 10 times longer). Their effects: docs/accuracy-vs-speed.md.
 scenario:
   name: apophis_2029_quick
-  description: Reduced tidal resurfacing study of Apophis (3 orientations, one table of 24 small patches).
+  description: Reduced tidal resurfacing study of Apophis (3 orientations, one table of 48 small patches).
 
 time:
   epoch: 2029-04-13T21:46:12.746 TDB   # t = 0 at perigee
@@ -43,7 +45,7 @@ components:
     type: surface.acceleration
   study:
     type: study.resurfacing
-    patches: 24
+    patches: 48
     particles: 150
     box: 1.5 m
     tilt_time: 0.05 h
