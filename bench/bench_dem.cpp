@@ -56,6 +56,29 @@ void BM_DemStep(benchmark::State& state) {
 }
 BENCHMARK(BM_DemStep)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// The same bed with the active set on (island sleeping, DemSystem::set_active_set): after
+// 3000 steps to let the resting grains fall asleep, the rate counts every particle (awake or
+// asleep) as BM_DemStep does, so the ratio of the two is the saving on a bed at rest; the
+// counter asleep_fraction says how much of the bed slept. Limits: sleep below 1e-5 m/s and
+// 1e-2 |g| of imbalance, wake above 1e-1 |g| (not yet validated on beds that move grains).
+void BM_DemStepActiveSet(benchmark::State& state) {
+  DemSystem s = settled_bed();
+  s.set_acceleration([](double) { return Vec3(0, 0, -1e-4); });
+  s.set_threads(static_cast<int>(state.range(0)));
+  ActiveSet a;
+  a.sleep_speed = 1e-5;
+  a.sleep_acceleration = 1e-2;
+  a.wake_acceleration = 1e-1;
+  s.set_active_set(a);
+  s.step(3000);
+  const long steps = 50;
+  for (auto _ : state) s.step(steps);
+  state.counters["particle_steps_per_s"] = benchmark::Counter(
+      static_cast<double>(s.size() * steps), benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["asleep_fraction"] = static_cast<double>(s.asleep_count()) / static_cast<double>(s.size());
+}
+BENCHMARK(BM_DemStepActiveSet)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
+
 // One evaluation of the optional patch self-gravity field on the same bed (docs/dem.md
 // "Patch self-gravity"): range(0) = mode (1 slab, 2 direct), range(1) = threads.
 void BM_SelfGravity(benchmark::State& state) {
