@@ -172,17 +172,22 @@ TEST(RunLock, AStaleLockIsTakenOverWithANote) {
 TEST(CacheEntryLock, ASecondTakerWaitsForTheFirstAndThenSeesItsFile) {
   const std::string d = dir_for_test();
   const std::string entry = d + "/bed.bed";
-  std::promise<void> taken;
+  // The builder holds the lock until the second taker says it waits (no sleeps: a loaded
+  // machine cannot reorder it); the minute is only a guard against a hang if it never says so.
+  std::promise<void> taken, waiting;
   std::thread builder([&] {
     CacheEntryLock lock(entry + ".lock");
     taken.set_value();
-    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    waiting.get_future().wait_for(std::chrono::minutes(1));
     std::ofstream(entry) << "built\n";
   });
   taken.get_future().wait();
   bool waited = false;
   {
-    CacheEntryLock lock(entry + ".lock", [&] { waited = true; });
+    CacheEntryLock lock(entry + ".lock", [&] {
+      waited = true;
+      waiting.set_value();
+    });
     EXPECT_TRUE(waited) << "the holder was building: the second taker is told it waits";
     EXPECT_TRUE(fs::exists(entry)) << "the lock is granted only after the first holder let go";
   }
