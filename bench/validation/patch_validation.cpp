@@ -5,7 +5,7 @@
 // resurfaced area). Appends one CSV row per run.
 //
 //   patch_validation KEY=VALUE ...   (defaults in brackets)
-//     variant=full|tilt_reuse|skip_fine|short_prep|half_box   [full]
+//     variant=full|tilt_reuse|skip_fine|short_prep|half_box|active   [full]
 //       tilt_reuse  the bed tilted for slope - 0.9 deg (a donor of the same 2 deg step) is reused
 //       skip_fine   quiescent skip 1e-4 (rest_acceleration 2e-5) in the encounter
 //       short_prep  tilt 1 h and settle 0.5 h instead of 4 h and 2 h
@@ -94,11 +94,20 @@ int main(int argc, char** argv) {
   } else if (variant == "short_prep") {
     P.tilt_time = 3600.0;
     P.settle_time = 1800.0;
+  } else if (variant == "active") {
+    // Island sleeping in every stage. A grain sleeps below 1e-7 m/s (a sleeper that would have
+    // crept at that speed misses 2 mm in 6 h, against the 3 cm of "moved") and 5e-4 |g| of
+    // imbalance; the drive wakes it after 2e-3 rad (0.11 deg) of change.
+    P.active_set.sleep_speed = 1e-7;
+    P.active_set.sleep_acceleration = 5e-4;
+    P.active_set.wake_acceleration = 2e-3;
+    P.active_set.sleep_checks = 5;
+    P.active_set.check_interval = 10;
   } else if (variant == "half_box") {
     P.params.Lx = P.params.Ly = 0.5 * P.params.Lx;
     P.bed.count = P.bed.count / 4;
   } else if (variant != "full") {
-    std::fprintf(stderr, "patch_validation: variant=%s: use full, tilt_reuse, skip_fine, short_prep or half_box\n",
+    std::fprintf(stderr, "patch_validation: variant=%s: use full, tilt_reuse, skip_fine, short_prep, half_box or active\n",
                  variant.c_str());
     return 2;
   }
@@ -131,8 +140,10 @@ int main(int argc, char** argv) {
   for (const MovedRow& r : run.rows) peak_moving = std::max(peak_moving, r.moving);
   const long moved_all = run.rows.empty() ? 0 : run.rows.back().moved;
   std::printf("%s: %ld grains moved (%zu in the top layer), %.3f %% resurfaced, peak %ld moving, %.0f s wall, "
-              "porosity %.3f, depth %.3f m\n",
-              name, moved_all, area.n_counted, area.percent, peak_moving, wall, run.bed.porosity, run.bed.depth);
+              "porosity %.3f, depth %.3f m; grain-steps slept (active set) %lld of %.4g\n",
+              name, moved_all, area.n_counted, area.percent, peak_moving, wall, run.bed.porosity, run.bed.depth,
+              static_cast<long long>(run.slept_grain_steps),
+              static_cast<double>(run.steps) * static_cast<double>(run.radius.size()));
   if (!a.at("out").empty()) {
     const bool fresh = !std::filesystem::exists(a.at("out"));
     std::ofstream o(a.at("out"), std::ios::app);

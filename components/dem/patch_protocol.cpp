@@ -50,12 +50,19 @@ void add_shortcuts(Digest& d, const PatchProtocol& P) {
   d.add_value(static_cast<std::uint64_t>(q.check_interval));
   d.add(to_string(P.self_gravity.mode));
   d.add_value(static_cast<std::uint64_t>(P.quiescent_all_stages));
+  if (P.active_set.enabled()) {  // keys without it stay as they were
+    const ActiveSet& a = P.active_set;
+    d.add("active set");
+    for (double v : {a.sleep_speed, a.sleep_acceleration, a.wake_acceleration}) d.add_value(v);
+    d.add_value(static_cast<std::uint64_t>(a.sleep_checks));
+    d.add_value(static_cast<std::uint64_t>(a.check_interval));
+  }
 }
 
 // What changes a tilted and settled bed besides the bed and the initial drive.
 bool shapes_the_tilt(const PatchProtocol& P) {
   return (P.quiescent_all_stages && P.quiescent.wake_change > 0) || P.freeze_depth > 0 ||
-         P.self_gravity.mode != SelfGravityMode::none;
+         P.self_gravity.mode != SelfGravityMode::none || P.active_set.enabled();
 }
 
 }  // namespace
@@ -315,6 +322,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     if (P.threads > 0) s.set_threads(P.threads);
     if (P.quiescent_all_stages) s.set_quiescent_skip(P.quiescent);  // neither is in the file
     s.set_self_gravity(P.self_gravity);
+    s.set_active_set(P.active_set);  // the options are not in the file (the flags are)
     if (!resumed) {
       if (P.freeze_depth > 0) {  // the frozen flags are in the checkpoint
         const std::size_t nf = s.freeze_below(run.bed.depth - P.freeze_depth);
@@ -366,6 +374,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   if (P.threads > 0) sys.set_threads(P.threads);
   sys.set_quiescent_skip(P.quiescent);
   sys.set_self_gravity(P.self_gravity);
+  sys.set_active_set(P.active_set);
   const bool fresh = run.rows.empty();
   if (fresh) {
     // Fresh encounter: the clock is the tape's, displacements count from here.
@@ -412,6 +421,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   run.dt = sys.dt();
   run.k_n = sys.k_n();
   run.skipped_time = sys.skipped_time();
+  run.slept_grain_steps = sys.slept_grain_steps();
   run.simulated_time = total;
   run.frozen = sys.frozen_count();
   // The encounter is done: its checkpoint is no longer needed.

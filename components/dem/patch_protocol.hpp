@@ -41,6 +41,9 @@ struct PatchProtocol {
   double freeze_depth = 0.0;
   /// Optional patch self-gravity (none, slab, direct; self_gravity.hpp).
   SelfGravityOptions self_gravity;
+  /// Shortcut: the active set (DemSystem ActiveSet, island sleeping) in the tilt, the settle
+  /// and the encounter (off when sleep_speed = 0). Not validated yet (docs/dem.md).
+  ActiveSet active_set;
   int threads = 0;
 };
 
@@ -89,6 +92,7 @@ struct PatchRun {
   std::int64_t steps_this_run = 0;
   double dt = 0, k_n = 0;
   double skipped_time = 0;           ///< s of the tilt, settle and encounter skipped at rest
+  std::int64_t slept_grain_steps = 0;  ///< grain-steps the active set did not integrate (all stages)
   double simulated_time = 0;         ///< s of the tilt, settle and encounter in all
   std::size_t frozen = 0;            ///< grains of the frozen substrate
   std::string notes;                 ///< cache hits, resumes (for logs)
