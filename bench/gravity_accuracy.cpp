@@ -15,6 +15,7 @@
 #include "components/gravity/mascon_field.hpp"
 #include "components/gravity/point_mass_field.hpp"
 #include "components/gravity/polyhedron_field.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 
@@ -49,7 +50,7 @@ std::vector<double> slopes_deg(const BodyModel& b, const std::vector<FieldValue>
     const Vec3 a = g[f].acceleration - w.cross(w.cross(r));
     if (b.normals[f].dot(a) > 0.0) ++*lofting;
     const double c = std::clamp(-b.normals[f].dot(a.normalized()), -1.0, 1.0);
-    s[f] = std::acos(c) * 180.0 / constants::pi;
+    s[f] = rad_to_deg(std::acos(c));
   }
   return s;
 }

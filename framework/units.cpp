@@ -8,6 +8,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "framework/angles.hpp"
 #include "framework/math.hpp"
 
 namespace tidesurf {
@@ -42,7 +43,7 @@ const std::map<std::string, Unit>& unit_table() {
       {"d", {86400.0, kTime}},
       {"day", {86400.0, kTime}},
       {"rad", {1.0, kAngle}},
-      {"deg", {constants::pi / 180.0, kAngle}},
+      {"deg", {deg_to_rad(1.0), kAngle}},
       {"Hz", {1.0, {{0, 0, -1, 0}}}},
       {"N", {1.0, {{1, 1, -2, 0}}}},
       {"J", {1.0, {{2, 1, -2, 0}}}},

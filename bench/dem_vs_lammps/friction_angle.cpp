@@ -13,6 +13,7 @@
 #include <cstring>
 
 #include "components/dem/dem_system.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
@@ -29,9 +30,9 @@ int main(int argc, char** argv) {
     return 2;
   }
   DemSystem s = DemSystem::load(argv[1]);
-  const double G = std::atof(argv[2]), rate = std::atof(argv[3]) * constants::pi / 180.0;
+  const double G = std::atof(argv[2]), rate = deg_to_rad(std::atof(argv[3]));
   const double max_deg = std::atof(argv[4]);
-  const double hold = argc > 6 ? std::atof(argv[5]) * constants::pi / 180.0 : 1e9;
+  const double hold = argc > 6 ? deg_to_rad(std::atof(argv[5])) : 1e9;
   const double hold_s = argc > 6 ? std::atof(argv[6]) : 0.0;
   if (settle_s > 0) {
     const double G0 = std::atof(argv[2]);
@@ -48,8 +49,8 @@ int main(int argc, char** argv) {
   double M = 0;
   for (std::size_t i = 0; i < s.size(); ++i) M += s.mass(i);
   std::printf("# deg t_s KE_J KE_over_MgR moved_frac mean_dx_m\n");
-  const double t_end = std::min(max_deg * constants::pi / 180.0, hold) / rate + hold_s;
-  const double dt_out = hold_s > 0 ? 5.0 : (constants::pi / 180.0) / rate;
+  const double t_end = std::min(deg_to_rad(max_deg), hold) / rate + hold_s;
+  const double dt_out = hold_s > 0 ? 5.0 : deg_to_rad(1.0) / rate;
   try {
     while (s.time() < t_end - 1e-9) {
       s.advance_to(s.time() + dt_out);
@@ -60,7 +61,7 @@ int main(int argc, char** argv) {
         if (d.norm() > 0.5 * s.radius(i)) ++moved;
         dx += d.x() / static_cast<double>(s.size());
       }
-      const double a = std::min(rate * s.time(), hold) * 180.0 / constants::pi;
+      const double a = rad_to_deg(std::min(rate * s.time(), hold));
       const double ke = s.kinetic_energy();
       std::printf("%.2f %.1f %.4e %.4e %.4f %.4e\n", a, s.time(), ke,
                   ke / (M * G * s.constants().r_min), static_cast<double>(moved) / s.size(), dx);

@@ -30,6 +30,7 @@
 #include "components/dem/bed_builder.hpp"
 #include "components/dem/dem_system.hpp"
 #include "framework/digest.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
@@ -80,10 +81,10 @@ int main(int argc, char** argv) {
   BedSpec spec;
   spec.count = static_cast<std::size_t>(number(a, "count"));
   const auto seed = static_cast<std::uint64_t>(number(a, "seed"));
-  const double g = number(a, "g"), rate = number(a, "rate") * constants::pi / 180.0 / 3600.0;
-  const double max_rad = number(a, "max") * constants::pi / 180.0;
-  const double start_rad = number(a, "start") * constants::pi / 180.0;
-  const double fast = number(a, "fast") * constants::pi / 180.0 / 3600.0;
+  const double g = number(a, "g"), rate = deg_to_rad(number(a, "rate")) / 3600.0;
+  const double max_rad = deg_to_rad(number(a, "max"));
+  const double start_rad = deg_to_rad(number(a, "start"));
+  const double fast = deg_to_rad(number(a, "fast")) / 3600.0;
   if (!(rate > 0) || !(fast > 0) || start_rad < 0 || start_rad >= max_rad) {
     std::fprintf(stderr, "failure_angle: need rate > 0, fast > 0 and 0 <= start < max\n");
     return 2;
@@ -163,7 +164,7 @@ int main(int argc, char** argv) {
   }
   const double levels[3] = {0.02, 0.10, 0.50};
   double crossed[3] = {NAN, NAN, NAN};
-  const double step_rad = 0.5 * constants::pi / 180.0;
+  const double step_rad = deg_to_rad(0.5);
   std::printf("# deg moved_frac KE_over_MgRmin\n");
   std::string stopped;
   try {
@@ -173,7 +174,7 @@ int main(int argc, char** argv) {
       for (std::size_t i = 0; i < s.size(); ++i)
         if (!s.particles().frozen[i] && s.displacement(i).norm() > threshold * s.radius(i)) ++moved;
       const double f = static_cast<double>(moved) / static_cast<double>(mobile);
-      const double deg = th * 180.0 / constants::pi;
+      const double deg = rad_to_deg(th);
       for (int k = 0; k < 3; ++k)
         if (std::isnan(crossed[k]) && f > levels[k]) crossed[k] = deg;
       std::printf("%.2f %.4f %.3e\n", deg, f, s.kinetic_energy() / (M * g * s.constants().r_min));

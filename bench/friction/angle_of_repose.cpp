@@ -19,6 +19,7 @@
 
 #include "components/dem/bed_builder.hpp"
 #include "components/dem/dem_system.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
@@ -40,7 +41,7 @@ Fit fit_line(const std::vector<double>& x, const std::vector<double>& z) {
   double sxx = 0, sxz = 0;
   for (int i = 0; i < f.n; ++i) { sxx += (x[i] - mx) * (x[i] - mx); sxz += (x[i] - mx) * (z[i] - mz); }
   f.slope = sxz / sxx;
-  f.angle_deg = std::atan(std::fabs(f.slope)) * 180.0 / constants::pi;
+  f.angle_deg = rad_to_deg(std::atan(std::fabs(f.slope)));
   return f;
 }
 

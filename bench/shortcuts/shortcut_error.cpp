@@ -59,12 +59,13 @@
 #include <string>
 
 #include "components/dem/patch_protocol.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
 
 namespace {
-constexpr double kDeg = M_PI / 180.0;
+constexpr double kDeg = deg_to_rad(1.0);  // radians per degree
 constexpr double kG = 2.5e-5;          // m/s^2, about Apophis' surface value
 constexpr double kWindow = 6 * 3600.0; // s
 constexpr double kSigma = 1800.0;      // s

@@ -27,13 +27,14 @@
 
 #include "components/dem/patch_protocol.hpp"
 #include "components/resurfacing/resurfaced_area.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
 
 namespace {
 
-constexpr double kDeg = 3.14159265358979323846 / 180.0;
+constexpr double kDeg = deg_to_rad(1.0);  // radians per degree
 constexpr double kWindow = 6 * 3600.0, kSigma = 1800.0;
 
 std::map<std::string, std::string> parse_args(int argc, char** argv) {

@@ -7,11 +7,12 @@
 #include "components/dem/patch_parameters.hpp"
 #include "framework/progress.hpp"
 #include "framework/registry.hpp"
+#include "framework/angles.hpp"
 
 namespace tidesurf {
 
 namespace {
-double slope_of(const Vec3& a_patch) { return std::atan2(std::hypot(a_patch.x(), a_patch.y()), -a_patch.z()) * 180 / M_PI; }
+double slope_of(const Vec3& a_patch) { return rad_to_deg(std::atan2(std::hypot(a_patch.x(), a_patch.y()), -a_patch.z())); }
 
 // A facet's slope history on the tape, deg.
 struct FacetSlopes {

@@ -1,4 +1,5 @@
 #include "components/dem/patch_parameters.hpp"
+#include "framework/angles.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -127,7 +128,7 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
   P.threshold = p.real("threshold");
   P.record_interval = p.real("record_interval");
   P.checkpoint_minutes = p.real("checkpoint_minutes") / 60.0;
-  P.tilt_reuse_deg = p.real("tilt_reuse") * 180.0 / 3.14159265358979323846;
+  P.tilt_reuse_deg = rad_to_deg(p.real("tilt_reuse"));
   P.cache_dir = p.has("cache_dir") ? p.string("cache_dir") : out_dir + "/bed_cache";
   P.threads = static_cast<int>(p.integer("threads"));
   P.quiescent.wake_change = p.real("quiescent_skip");

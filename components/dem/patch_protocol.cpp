@@ -13,6 +13,7 @@
 #include "framework/output_file.hpp"
 #include "framework/test_hooks.hpp"
 #include "framework/run_lock.hpp"
+#include "framework/angles.hpp"
 
 namespace tidesurf::dem {
 
@@ -264,8 +265,8 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   if (shapes_the_tilt(P)) add_shortcuts(tkey, P);  // keys without shortcuts stay as they were
   Vec3 key_a0 = a0;
   if (P.tilt_reuse_deg > 0) {
-    double slope = slope_of(a0) * 180 / M_PI;
-    double q = std::round(slope / P.tilt_reuse_deg) * P.tilt_reuse_deg * M_PI / 180;
+    double slope = rad_to_deg(slope_of(a0));
+    double q = deg_to_rad(std::round(slope / P.tilt_reuse_deg) * P.tilt_reuse_deg);
     double mag = std::exp(std::round(std::log(a0.norm()) / 0.01) * 0.01);  // 1 % magnitude bins
     key_a0 = mag * Vec3(std::sin(q), 0, -std::cos(q));
   }
@@ -346,7 +347,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
       s.set_acceleration([a0, T](double t) { return T > 0 ? tilted(a0, t / T) : a0; });
       char m[200];
       std::snprintf(m, sizeof m, "tilting to %.2f deg over %.3g h (k_n = %.4g N/m, dt = %.3g s: %.3g steps)%s",
-                    slope_of(a0) * 180.0 / M_PI,
+                    rad_to_deg(slope_of(a0)),
                     T / 3600.0, s.k_n(), s.dt(), T / s.dt(), resumed ? ", resumed" : "");
       say(m);
       advance_reporting(s, T, "tilt", checkpoint);

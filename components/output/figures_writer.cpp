@@ -10,11 +10,11 @@
 #include "components/output/plot_script.hpp"
 #include "framework/registry.hpp"
 #include "framework/output_file.hpp"
+#include "framework/angles.hpp"
 
 namespace tidesurf {
 
 namespace {
-constexpr double kDeg = 180.0 / constants::pi;
 
 }  // namespace
 
@@ -96,8 +96,8 @@ void FiguresOutput::write_map_csv(const std::string& path) const {
     num(c.x());
     num(c.y());
     num(c.z());
-    num(std::atan2(c.y(), c.x()) * kDeg);
-    num(std::asin(std::clamp(c.z() / c.norm(), -1.0, 1.0)) * kDeg);
+    num(rad_to_deg(std::atan2(c.y(), c.x())));
+    num(rad_to_deg(std::asin(std::clamp(c.z() / c.norm(), -1.0, 1.0))));
     num(b.areas[i]);
     for (int k = 0; k < 3; ++k) {
       const Vec3& v = b.mesh.vertices[b.mesh.facets[i][k]];
@@ -106,8 +106,8 @@ void FiguresOutput::write_map_csv(const std::string& path) const {
       num(v.z());
     }
     const FacetSlopeSummary& s = st[i];
-    num(s.initial_slope * kDeg);
-    num(s.max_change * kDeg);
+    num(rad_to_deg(s.initial_slope));
+    num(rad_to_deg(s.max_change));
     num(s.t_max_change);
     f << "," << (s.lofting_ever ? 1 : 0) << "\n";
   }
@@ -127,7 +127,7 @@ void FiguresOutput::write_history_csv(const std::string& path, const std::vector
     for (auto i : facets) {
       const float v = slopes_[k * n_ + i];
       if (std::isfinite(v)) {
-        std::snprintf(buf, sizeof buf, ",%.9g", double(v) * kDeg);
+        std::snprintf(buf, sizeof buf, ",%.9g", rad_to_deg(double(v)));
         f << buf;
       } else {
         f << ",";

@@ -26,6 +26,7 @@
 #include "framework/runner.hpp"
 #include "framework/sweep.hpp"
 #include "framework/work_units.hpp"
+#include "framework/angles.hpp"
 
 namespace tidesurf {
 
@@ -33,7 +34,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-constexpr double kDeg = 180.0 / constants::pi;
 const char* kFacetsFile = "study_facets.vtp";
 const char* kTapeFile = "study_tape.bin";
 const std::vector<std::string> kFacetArrays = {"area_m2", "initial_slope_deg", "max_slope_change_deg", "a0_mps2",
@@ -116,7 +116,7 @@ StudySettings settings_of(const Parameters& p) {
   s.budget = static_cast<std::size_t>(p.integer("patches"));
   s.pilot_fraction = p.real("pilot_fraction");
   s.seed = static_cast<std::uint64_t>(p.integer("selection_seed"));
-  s.friction_angle_deg = p.real("friction_angle") * kDeg;
+  s.friction_angle_deg = rad_to_deg(p.real("friction_angle"));
   s.threads = static_cast<int>(p.integer("unit_threads"));
   if (s.threads <= 0) s.threads = std::max(1, omp_get_max_threads());
   s.replicates = static_cast<std::size_t>(p.integer("bootstrap"));
@@ -582,8 +582,8 @@ void ResurfacingStudy::collect(const std::string& dir) const {
   for (const auto& name : kFacetArrays) cols.push_back({name, 1, std::vector<double>(n)});
   for (std::size_t i = 0; i < n; ++i) {
     cols[0].values[i] = b.areas[i];
-    cols[1].values[i] = st[i].initial_slope * kDeg;
-    cols[2].values[i] = st[i].max_change * kDeg;
+    cols[1].values[i] = rad_to_deg(st[i].initial_slope);
+    cols[2].values[i] = rad_to_deg(st[i].max_change);
     cols[3].values[i] = a0[i].norm();
     cols[4].values[i] = st[i].lofting_ever ? 1 : 0;
     cols[5].values[i] = b.centroids[i].x(), cols[6].values[i] = b.centroids[i].y(), cols[7].values[i] = b.centroids[i].z();

@@ -5,6 +5,7 @@
 
 #include "components/surface/effective_acceleration.hpp"
 #include "framework/registry.hpp"
+#include "framework/angles.hpp"
 
 namespace tidesurf {
 
@@ -105,7 +106,6 @@ void SurfaceAcceleration::sample(double t) {
 std::vector<std::pair<std::string, double>> SurfaceAcceleration::summary_values() const {
   const auto& s = stats_->summaries();
   const BodyModel& body = *body_.value();
-  const double deg = 180.0 / constants::pi;
   double area = 0, mean = 0, up = 0, down = 0, big_area = 0, t_up = 0, t_down = 0;
   double lofting = 0;
   for (size_t i = 0; i < s.size(); ++i) {
@@ -113,13 +113,13 @@ std::vector<std::pair<std::string, double>> SurfaceAcceleration::summary_values(
     if (std::isnan(s[i].initial_slope)) continue;
     area += body.areas[i];
     mean += body.areas[i] * s[i].initial_slope;
-    if (std::fabs(s[i].max_change) * deg > 0.5) big_area += body.areas[i];
+    if (std::fabs(rad_to_deg(s[i].max_change)) > 0.5) big_area += body.areas[i];
     if (s[i].max_change > up) up = s[i].max_change, t_up = s[i].t_max_change;
     if (s[i].max_change < down) down = s[i].max_change, t_down = s[i].t_max_change;
   }
-  return {{"mean_slope_deg", mean / area * deg},
-          {"max_slope_change_max_deg", up * deg},
-          {"max_slope_change_min_deg", down * deg},
+  return {{"mean_slope_deg", rad_to_deg(mean / area)},
+          {"max_slope_change_max_deg", rad_to_deg(up)},
+          {"max_slope_change_min_deg", rad_to_deg(down)},
           {"time_of_largest_rise_s", t_up},
           {"time_of_largest_drop_s", t_down},
           {"area_fraction_change_above_0.5deg", big_area / area},
@@ -140,14 +140,13 @@ std::vector<std::string> SurfaceAcceleration::summary() const {
     max_up = std::max(max_up, s[i].max_change);
     max_down = std::min(max_down, s[i].max_change);
   }
-  const double deg = 180.0 / constants::pi;
   char buf[300];
   std::snprintf(buf, sizeof buf, "%s: area-weighted mean slope %.2f deg, maximum slope %.2f deg, %zu lofting facets%s",
-                name().c_str(), mean / area * deg, max_slope * deg, lofting, use_tide_ ? "" : " (no tide)");
+                name().c_str(), rad_to_deg(mean / area), rad_to_deg(max_slope), lofting, use_tide_ ? "" : " (no tide)");
   std::vector<std::string> out{buf};
   if (stats_->samples() > 1) {
     std::snprintf(buf, sizeof buf, "%s: maximum slope change %+.3f .. %+.3f deg over the window", name().c_str(),
-                  max_down * deg, max_up * deg);
+                  rad_to_deg(max_down), rad_to_deg(max_up));
     out.push_back(buf);
   }
   return out;

@@ -12,6 +12,7 @@
 
 #include "components/surface/tape_format.hpp"
 #include "tests/integration/cli_helpers.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 using ::testing::HasSubstr;
@@ -177,7 +178,7 @@ TEST(DynamicsTape, WriterRefusesBadRecordsAndLeavesNoHalfFile) {
 TEST(DynamicsTape, PatchFrameFollowsTheDownslopeDirection) {
   // A facet tilted by 20 deg about y under a_net = -g z: downslope is along the tangential
   // part of a_net, so the initial patch acceleration is (g sin 20, 0, -g cos 20).
-  const double th = 20.0 * constants::pi / 180.0, gz = 1e-4;
+  const double th = deg_to_rad(20.0), gz = 1e-4;
   const Vec3 n(std::sin(th), 0.0, std::cos(th));
   const PatchFrame f = patch_frame(n, Vec3(0.0, 0.0, -gz));
   const Vec3 p = f.to_patch(Vec3(0.0, 0.0, -gz));

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "components/dem/bed_builder.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
@@ -149,7 +150,7 @@ TEST(DemBed, SmallBedSettles) {
 // sqrt(R/g) ~ 3 s) over 25 s, then held 10 s.
 TEST(DemBed, BedAt25DegreesStaysAtRest) {
   DemSystem s = small_bed().bed;
-  const double G = 1e-2, theta = 25.0 * constants::pi / 180.0, ramp = 25.0;
+  const double G = 1e-2, theta = deg_to_rad(25.0), ramp = 25.0;
   s.set_acceleration([=](double t) {
     const double a = theta * std::min(1.0, t / ramp);
     return Vec3(G * std::sin(a), 0.0, -G * std::cos(a));

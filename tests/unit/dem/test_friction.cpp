@@ -6,6 +6,7 @@
 
 #include "components/dem/dem_system.hpp"
 #include "dem_test_util.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
@@ -47,7 +48,7 @@ TEST(DemFriction, InclineHoldsBelowRollingCapAndRollsAbove) {
   const DemParams p = floor_params();
   const double theta_c = std::atan(p.mu_r * p.beta);
   {
-    DemSystem s = sphere_on_floor(p, theta_c - 2.0 * constants::pi / 180.0, 1.0);
+    DemSystem s = sphere_on_floor(p, theta_c - deg_to_rad(2.0), 1.0);
     s.advance_to(1.5);
     const Vec3 held = s.displacement(0);
     // Only the elastic deflection of the springs: F/k_t + R M/k_r ~ 2e-4 + 1.1e-4 m.
@@ -57,7 +58,7 @@ TEST(DemFriction, InclineHoldsBelowRollingCapAndRollsAbove) {
     EXPECT_LT(s.velocity(0).norm(), 1e-4);
   }
   {
-    const double theta = theta_c + 4.0 * constants::pi / 180.0;
+    const double theta = theta_c + deg_to_rad(4.0);
     DemSystem s = sphere_on_floor(p, theta, 0.2);
     s.advance_to(0.4);
     const double t1 = s.time(), v1 = s.velocity(0).x();

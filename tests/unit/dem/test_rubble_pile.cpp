@@ -9,6 +9,7 @@
 #include "components/dem/bed_builder.hpp"
 #include "components/dem/rubble_pile.hpp"
 #include "components/dem/self_gravity.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
@@ -68,7 +69,7 @@ TEST(RubblePile, RadialFieldMatchesDirectSummationOnASphere) {
     radial_sum[shell] += -radial.dot(r.normalized());
     direct_sum[shell] += -direct.dot(r.normalized());
     ++counted;
-    if (direct.normalized().dot(-r.normalized()) > std::cos(30.0 * constants::pi / 180.0)) ++aligned;
+    if (direct.normalized().dot(-r.normalized()) > std::cos(deg_to_rad(30.0))) ++aligned;
   }
   for (int s = 0; s < 4; ++s) {
     ASSERT_GT(direct_sum[s], 0.0);

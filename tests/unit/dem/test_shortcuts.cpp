@@ -9,6 +9,7 @@
 
 #include "components/dem/dem_system.hpp"
 #include "dem_test_util.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
@@ -17,7 +18,7 @@ namespace {
 constexpr double kR = 0.1;     // m
 constexpr double kG = 1.0;     // m/s^2
 constexpr double kRho = 3000;  // kg/m^3
-constexpr double kDeg = constants::pi / 180.0;
+constexpr double kDeg = deg_to_rad(1.0);  // radians per degree (kept a factor: the tests' inputs are unchanged)
 
 DemParams floor_params() {
   DemParams p = tidesurf::dem::testing::free_space_params(0.55, 0.1);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "framework/time_scales.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 
@@ -161,9 +162,8 @@ TEST(TimeScales, AstropyDocumentedTransforms) {
 // every 25 h), by -10.9 us at the 2029 perigee. Epochs given
 // in TDB (every scenario's) do not pass through it and are unchanged to the bit.
 TEST(TimeScales, ErfaAgainstThePreviousSeries) {
-  const double kDeg = 3.14159265358979323846 / 180.0;
   auto usno = [&](double t) {
-    const double g = (357.53 + 0.98560028 * (t / 86400.0)) * kDeg;
+    const double g = deg_to_rad(357.53 + 0.98560028 * (t / 86400.0));
     return 0.001657 * std::sin(g) + 0.000014 * std::sin(2.0 * g);
   };
   double worst = 0;

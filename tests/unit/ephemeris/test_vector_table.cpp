@@ -12,6 +12,7 @@
 #include "components/ephemeris/hyperbola_orbit.hpp"
 #include "framework/time_scales.hpp"
 #include "components/ephemeris/vector_table.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 
@@ -24,9 +25,9 @@ std::string temp_path(const std::string& name) { return ::testing::TempDir() + "
 
 HyperbolaOrbit tilted_orbit() {
   HyperbolaParams p;  // Apophis 2029, an arbitrary tilt so that all components are exercised
-  p.inclination = 30.0 * constants::pi / 180.0;
-  p.node = 45.0 * constants::pi / 180.0;
-  p.arg_perigee = 60.0 * constants::pi / 180.0;
+  p.inclination = deg_to_rad(30.0);
+  p.node = deg_to_rad(45.0);
+  p.arg_perigee = deg_to_rad(60.0);
   return HyperbolaOrbit(p);
 }
 

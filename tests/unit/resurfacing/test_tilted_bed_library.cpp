@@ -12,6 +12,7 @@
 #include "components/resurfacing/response_table.hpp"
 #include "framework/json.hpp"
 #include "framework/work_units.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 namespace fs = std::filesystem;
@@ -30,9 +31,9 @@ TEST(TiltedBedLibrary, PatchesOfOneKeyBuildOneTiltedBed) {
   protocol.threads = 1;
 
   // Four slopes that round to 10 deg at a 1 deg step and one at 20 deg; the same |a0|.
-  const double g = 1e-4, deg = M_PI / 180;
+  const double g = 1e-4;
   std::vector<Vec3> a0;
-  for (double s : {10.1, 10.2, 10.3, 10.4, 20.0}) a0.push_back(g * Vec3(std::sin(s * deg), 0, -std::cos(s * deg)));
+  for (double s : {10.1, 10.2, 10.3, 10.4, 20.0}) a0.push_back(g * Vec3(std::sin(deg_to_rad(s)), 0, -std::cos(deg_to_rad(s))));
   const auto batches = tilted_bed_batches(protocol, a0);
   ASSERT_EQ(batches.size(), 2u);
   EXPECT_EQ(batches[0], (std::vector<std::size_t>{0, 4}));

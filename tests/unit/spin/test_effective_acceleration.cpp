@@ -7,6 +7,7 @@
 
 #include "components/surface/effective_acceleration.hpp"
 #include "components/surface/slope_statistics.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 
@@ -44,7 +45,7 @@ TEST(EffectiveAcceleration, SpinningSphereSlopeClosedForm) {
   const double W = std::sqrt(0.3 * g / a);  // centrifugal 30 % of gravity at the equator
   for (double lat_deg : {-75.0, -30.0, 0.0, 10.0, 45.0, 60.0, 89.0}) {
     for (double lon : {0.0, 2.0}) {
-      const double phi = lat_deg * kPi / 180;
+      const double phi = deg_to_rad(lat_deg);
       const Vec3 r = on_sphere(a, phi, lon);
       const Vec3 n = r.normalized();
       const Vec3 a_net = effective_acceleration(-g * n, Vec3::Zero(), Vec3(0, 0, W), Vec3::Zero(), r);
@@ -86,7 +87,7 @@ TEST(SlopeStatistics, AccumulatesSignedMaxChangeAndLofting) {
   SlopeStatistics st(3);
   // facet 0: 10, 11, 8.5, 9 deg -> max change -1.5 at t=2; facet 1: lofts at t=1 only;
   // facet 2: lofting at the start, then 20, 21 -> reference is the t=1 sample.
-  const double d = kPi / 180;
+  const double d = deg_to_rad(1.0);  // radians per degree
   st.add(0.0, {{10 * d, false}, {5 * d, false}, {100 * d, true}});
   st.add(1.0, {{11 * d, false}, {95 * d, true}, {20 * d, false}});
   st.add(2.0, {{8.5 * d, false}, {5.5 * d, false}, {21 * d, false}});

@@ -11,6 +11,7 @@
 #include "components/spin/cvode_propagator.hpp"
 #include "components/spin/rk4_propagator.hpp"
 #include "flyby_fixture.hpp"
+#include "framework/angles.hpp"
 
 using namespace tidesurf;
 
@@ -55,7 +56,7 @@ TEST(CvodePropagator, AxisymmetricTorqueFreeMatchesAnalytic) {
   // the 1e-9 rad asked for; the dense output between steps is held to the same bound.
   AxisymmetricSolution an{0.8, 1.0, Quat(0.9, 0.1, -0.3, 0.2).normalized(), Vec3::Zero()};
   const double W = 2 * kPi / (6 * kHour);
-  an.w0 = W * Vec3(std::sin(40 * kPi / 180), 0.0, std::cos(40 * kPi / 180));
+  an.w0 = W * Vec3(std::sin(deg_to_rad(40)), 0.0, std::cos(deg_to_rad(40)));
   RigidBodyModel model(Vec3(an.I, an.I, an.I3).asDiagonal(), {});
   for (bool exact : {true, false}) {
   CvodeOptions o;
