@@ -29,8 +29,8 @@
 
 #include "components/dem/bed_builder.hpp"
 #include "components/dem/dem_system.hpp"
-#include "framework/digest.hpp"
 #include "framework/angles.hpp"
+#include "framework/digest.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;

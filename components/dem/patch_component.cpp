@@ -5,14 +5,15 @@
 #include <cstdio>
 
 #include "components/dem/patch_parameters.hpp"
+#include "framework/angles.hpp"
 #include "framework/progress.hpp"
 #include "framework/registry.hpp"
-#include "framework/angles.hpp"
 
 namespace tidesurf {
 
 namespace {
-double slope_of(const Vec3& a_patch) { return rad_to_deg(std::atan2(std::hypot(a_patch.x(), a_patch.y()), -a_patch.z())); }
+// Slope of a tape sample, deg.
+double slope_of(const Vec3& a_patch) { return rad_to_deg(patch_slope(a_patch)); }
 
 // A facet's slope history on the tape, deg.
 struct FacetSlopes {

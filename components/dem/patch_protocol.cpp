@@ -1,5 +1,6 @@
 #include "components/dem/patch_protocol.hpp"
 
+#include "components/surface/patch_frame.hpp"
 #include "framework/digest.hpp"
 
 #include <algorithm>
@@ -10,10 +11,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
-#include "framework/output_file.hpp"
-#include "framework/test_hooks.hpp"
-#include "framework/run_lock.hpp"
 #include "framework/angles.hpp"
+#include "framework/output_file.hpp"
+#include "framework/run_lock.hpp"
+#include "framework/test_hooks.hpp"
 
 namespace tidesurf::dem {
 
@@ -31,14 +32,11 @@ void add_params(Digest& d, const DemParams& p) {
   d.add_value(p.seed_damping_min);
 }
 
-// Slope (rad) of a patch-frame acceleration: its angle from the inward normal -z.
-double slope_of(const Vec3& a) { return std::atan2(std::hypot(a.x(), a.y()), -a.z()); }
-
 // Acceleration during the tilt: magnitude |a0|, direction turning in the x-z plane from -z to
 // a0's direction at a constant rate (the initial downslope direction is +x by construction).
 Vec3 tilted(const Vec3& a0, double fraction) {
   const double mag = a0.norm();
-  const double theta = slope_of(a0) * std::clamp(fraction, 0.0, 1.0);
+  const double theta = patch_slope(a0) * std::clamp(fraction, 0.0, 1.0);
   const double phi = std::atan2(a0.y(), a0.x());
   return mag * Vec3(std::sin(theta) * std::cos(phi), std::sin(theta) * std::sin(phi), -std::cos(theta));
 }
@@ -265,7 +263,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   if (shapes_the_tilt(P)) add_shortcuts(tkey, P);  // keys without shortcuts stay as they were
   Vec3 key_a0 = a0;
   if (P.tilt_reuse_deg > 0) {
-    double slope = rad_to_deg(slope_of(a0));
+    double slope = rad_to_deg(patch_slope(a0));
     double q = deg_to_rad(std::round(slope / P.tilt_reuse_deg) * P.tilt_reuse_deg);
     double mag = std::exp(std::round(std::log(a0.norm()) / 0.01) * 0.01);  // 1 % magnitude bins
     key_a0 = mag * Vec3(std::sin(q), 0, -std::cos(q));
@@ -347,7 +345,7 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
       s.set_acceleration([a0, T](double t) { return T > 0 ? tilted(a0, t / T) : a0; });
       char m[200];
       std::snprintf(m, sizeof m, "tilting to %.2f deg over %.3g h (k_n = %.4g N/m, dt = %.3g s: %.3g steps)%s",
-                    rad_to_deg(slope_of(a0)),
+                    rad_to_deg(patch_slope(a0)),
                     T / 3600.0, s.k_n(), s.dt(), T / s.dt(), resumed ? ", resumed" : "");
       say(m);
       advance_reporting(s, T, "tilt", checkpoint);

@@ -8,9 +8,9 @@
 #include <fstream>
 
 #include "components/output/plot_script.hpp"
-#include "framework/registry.hpp"
-#include "framework/output_file.hpp"
 #include "framework/angles.hpp"
+#include "framework/output_file.hpp"
+#include "framework/registry.hpp"
 
 namespace tidesurf {
 

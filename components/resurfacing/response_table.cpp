@@ -9,9 +9,10 @@
 #include <sstream>
 
 #include "components/dem/patch_parameters.hpp"
+#include "components/surface/patch_frame.hpp"
+#include "framework/angles.hpp"
 #include "framework/digest.hpp"
 #include "framework/errors.hpp"
-#include "framework/angles.hpp"
 
 namespace tidesurf {
 
@@ -223,7 +224,7 @@ std::vector<std::vector<std::size_t>> tilted_bed_batches(const dem::PatchProtoco
   std::set<std::pair<long, long>> seen;
   batches.resize(2);
   for (std::size_t u = 0; u < a0.size(); ++u) {
-    const double slope = rad_to_deg(std::atan2(std::hypot(a0[u].x(), a0[u].y()), -a0[u].z()));
+    const double slope = rad_to_deg(patch_slope(a0[u]));
     const std::pair<long, long> group{std::lround(slope / P.tilt_reuse_deg), std::lround(std::log(a0[u].norm()) / 0.01)};
     batches[seen.insert(group).second ? 0 : 1].push_back(u);
   }

@@ -21,12 +21,12 @@
 #include "components/resurfacing/response_table.hpp"
 #include "components/resurfacing/study_cost.hpp"
 #include "components/resurfacing/surface_arrays.hpp"
+#include "framework/angles.hpp"
 #include "framework/json.hpp"
 #include "framework/registry.hpp"
 #include "framework/runner.hpp"
 #include "framework/sweep.hpp"
 #include "framework/work_units.hpp"
-#include "framework/angles.hpp"
 
 namespace tidesurf {
 

@@ -4,8 +4,8 @@
 #include <cstdio>
 
 #include "components/surface/effective_acceleration.hpp"
-#include "framework/registry.hpp"
 #include "framework/angles.hpp"
+#include "framework/registry.hpp"
 
 namespace tidesurf {
 

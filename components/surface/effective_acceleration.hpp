@@ -26,6 +26,14 @@ inline Vec3 effective_acceleration(const Vec3& a_gravity, const Vec3& a_tide, co
   return a_gravity + a_tide + rotational_acceleration(w, w_dot, r);
 }
 
+/// The slope convention, once: the angle between the inward normal and the acceleration, from
+/// the acceleration's magnitude along the surface and its component into it. atan2 rather than
+/// acos(-n . a_hat): the same angle, but exact to rounding near 0 and pi, where acos(1 - d) ~
+/// sqrt(2 d) turns one ulp into 1e-8 rad, and needing no clamp. > pi/2 exactly when lofting.
+inline double slope_angle(double along_surface, double into_surface) {
+  return std::atan2(along_surface, into_surface);
+}
+
 struct FacetSlope {
   double slope = 0.0;    ///< rad, in [0, pi]; > pi/2 exactly when lofting
   bool lofting = false;  ///< n_hat . a_net > 0
@@ -37,11 +45,8 @@ struct FacetSlope {
 inline FacetSlope facet_slope(const Vec3& n_hat, const Vec3& a_net) {
   const double a = a_net.norm();
   if (!(a > 0.0)) return {std::nan(""), true};
-  // theta = acos(-n.a_hat), evaluated as atan2(|n x a|, -n.a): the same angle, but exact to
-  // rounding near 0 and pi where acos(1 - d) ~ sqrt(2 d) turns one ulp into 1e-8 rad, and
-  // needing no clamp.
   const double c = -n_hat.dot(a_net);
-  return {std::atan2(n_hat.cross(a_net).norm(), c), c < 0.0};
+  return {slope_angle(n_hat.cross(a_net).norm(), c), c < 0.0};
 }
 
 /// Batch form over plain arrays (one entry per facet): centroids r, outward unit normals n,

@@ -11,7 +11,8 @@
 //       facet plane and normalised (deterministic, documented);
 //   y = z x x (right-handed).
 // The patch-frame acceleration is (a . x, a . y, a . z): a_z < 0 presses grains on the surface,
-// a_z > 0 is lofting; the initial slope is atan2(a_x, -a_z) with a_y = 0 at the window start.
+// a_z > 0 is lofting; the slope is patch_slope(a) = atan2(hypot(a_x, a_y), -a_z) (patch_frame.hpp),
+// with a_y = 0 at the window start.
 //
 // File format, version 1 (all numbers little-endian; doubles IEEE-754 binary64):
 //   header, 64 bytes:
@@ -42,6 +43,7 @@
 #include <string>
 #include <vector>
 
+#include "components/surface/patch_frame.hpp"
 #include "framework/math.hpp"
 
 namespace tidesurf {
@@ -50,21 +52,6 @@ class TapeError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
-
-/// A facet's local patch frame: unit axes in body-frame components.
-struct PatchFrame {
-  Vec3 x = Vec3::UnitX();
-  Vec3 y = Vec3::UnitY();
-  Vec3 z = Vec3::UnitZ();
-  /// Body-frame vector -> patch-frame components.
-  Vec3 to_patch(const Vec3& v) const { return {x.dot(v), y.dot(v), z.dot(v)}; }
-  /// Patch-frame components -> body-frame vector.
-  Vec3 to_body(const Vec3& p) const { return p.x() * x + p.y() * y + p.z() * z; }
-};
-
-/// The patch frame of a facet with outward unit normal n and net acceleration a_net0 at the
-/// window start (rules in the file comment).
-PatchFrame patch_frame(const Vec3& n, const Vec3& a_net0);
 
 /// One facet's recorded history.
 struct FacetHistory {

@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "components/surface/tape_format.hpp"
+#include "framework/angles.hpp"
 #include "framework/json.hpp"
 #include "tests/integration/test_dynamics_helpers.hpp"
 
@@ -52,7 +53,7 @@ TEST(DynamicsApophis, XScenarioWritesTapeSpinAndFacetsConsistently) {
     EXPECT_LE(std::abs(a.y()), 1e-12 * a.norm()) << i;
     EXPECT_GE(a.x(), 0.0) << i;
     // ... and the slope from the patch components is the slope of facets.csv (9 digits there).
-    const double slope = std::atan2(a.x(), -a.z()) * 180.0 / constants::pi;
+    const double slope = rad_to_deg(patch_slope(a));
     worst = std::max(worst, std::abs(slope - initial[i]));
   }
   EXPECT_LT(worst, 1e-6);

@@ -11,8 +11,8 @@
 #include <random>
 
 #include "components/surface/tape_format.hpp"
-#include "tests/integration/cli_helpers.hpp"
 #include "framework/angles.hpp"
+#include "tests/integration/cli_helpers.hpp"
 
 using namespace tidesurf;
 using ::testing::HasSubstr;

@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "framework/time_scales.hpp"
 #include "framework/angles.hpp"
+#include "framework/time_scales.hpp"
 
 using namespace tidesurf;
 

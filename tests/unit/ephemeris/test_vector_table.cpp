@@ -10,9 +10,9 @@
 #include <string>
 
 #include "components/ephemeris/hyperbola_orbit.hpp"
-#include "framework/time_scales.hpp"
 #include "components/ephemeris/vector_table.hpp"
 #include "framework/angles.hpp"
+#include "framework/time_scales.hpp"
 
 using namespace tidesurf;
 

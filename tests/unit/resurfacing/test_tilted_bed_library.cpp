@@ -10,9 +10,9 @@
 #include "components/dem/patch_parameters.hpp"
 #include "components/dem/patch_unit.hpp"
 #include "components/resurfacing/response_table.hpp"
+#include "framework/angles.hpp"
 #include "framework/json.hpp"
 #include "framework/work_units.hpp"
-#include "framework/angles.hpp"
 
 using namespace tidesurf;
 namespace fs = std::filesystem;
