@@ -13,6 +13,7 @@
 #include "framework/json.hpp"
 #include "framework/progress.hpp"
 #include "framework/run_lock.hpp"
+#include "framework/sync_grid.hpp"
 #include "framework/time_scales.hpp"
 #include "framework/units.hpp"
 
@@ -132,10 +133,10 @@ RunReport run_scenario(Scenario& sc) {
     }
     Progress progress(ctx.scenario_name, ctx.quiet);
     const double span = ctx.t_stop - ctx.t_start;
-    const long steps = sync_steps(ctx);  // bounded by run.max_steps when the scenario was loaded
+    const SyncGrid grid(ctx.t_start, ctx.t_stop, ctx.sync);
+    const long steps = grid.intervals();  // bounded by run.max_steps when the scenario was loaded
     for (long s = 0; s < steps; ++s) {
-      double from = ctx.t_start + s * ctx.sync;
-      double to = (s + 1 == steps) ? ctx.t_stop : ctx.t_start + (s + 1) * ctx.sync;
+      const double from = grid.time(s), to = grid.time(s + 1);
       for (size_t k = 0; k < sc.order.size(); ++k) {
         auto tc = Clock::now();
         sc.nodes[sc.order[k]].component->advance(from, to);

@@ -17,6 +17,7 @@
 
 #include "framework/output_file.hpp"
 #include "framework/registry.hpp"
+#include "framework/sync_grid.hpp"
 #include "framework/time_scales.hpp"
 #include "framework/units.hpp"
 #include "framework/yaml_guard.hpp"
@@ -367,14 +368,7 @@ void Scenario::check_output_names(Scenario& sc) {
   }
 }
 
-long sync_steps(const RunContext& ctx) {
-  const double span = ctx.t_stop - ctx.t_start;
-  if (!(span > 0)) return 0;
-  // The 1e-9 tolerance: a window of exactly k syncs is k steps, not k + 1 (rounding).
-  double steps = std::ceil(span / ctx.sync - 1e-9);
-  if (!(steps < 9e18)) return std::numeric_limits<long>::max();
-  return std::max(1L, static_cast<long>(steps));
-}
+long sync_steps(const RunContext& ctx) { return SyncGrid(ctx.t_start, ctx.t_stop, ctx.sync).intervals(); }
 
 void Scenario::check_resources(Scenario& sc) {
   const RunContext& ctx = sc.context;

@@ -9,6 +9,7 @@
 #include <Eigen/LU>
 
 #include "components/spin/attitude.hpp"
+#include "framework/sync_grid.hpp"
 
 namespace tidesurf {
 
@@ -53,10 +54,8 @@ Quat encounter_target_attitude(EncounterAxis ax, const Vec3& R, const Vec3& V) {
 namespace {
 Quat propagate(SpinPropagator& p, double t0, double t1, const Quat& q0, const Vec3& w0, double sync) {
   p.initialize(t0, q0, w0);
-  if (sync > 0.0) {
-    const long n = long(std::ceil((t1 - t0) / sync * (1.0 - 1e-12)));
-    for (long k = 1; k < n; ++k) p.advance_to(t0 + double(k) * sync);
-  }
+  const SyncGrid grid(t0, t1, sync);  // the runner's grid: the shot steps as the run will
+  for (long k = 1; k < grid.intervals(); ++k) p.advance_to(grid.time(k));
   p.advance_to(t1);
   return p.at(t1).q;
 }
