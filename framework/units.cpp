@@ -150,10 +150,10 @@ Quantity parse_quantity(const std::string& text_in) {
   return q;
 }
 
-std::string format_quantity(double si, const std::string& unit) {
+std::string format_quantity(double si, const std::string& unit, int digits) {
   Unit u = parse_unit(unit);
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.10g", si / u.factor);
+  std::snprintf(buf, sizeof buf, "%.*g", digits, si / u.factor);
   std::string out = buf;
   if (!unit.empty() && unit != "1") out += " " + unit;
   return out;

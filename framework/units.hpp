@@ -38,8 +38,8 @@ struct Quantity {
 /// Parse "value [unit]". Throws std::invalid_argument with a readable reason.
 Quantity parse_quantity(const std::string& text);
 
-/// Express an SI value in a unit for display ("38011.5 km").
-std::string format_quantity(double si, const std::string& unit);
+/// Express an SI value in a unit for display ("38011.5 km"), to `digits` significant digits.
+std::string format_quantity(double si, const std::string& unit, int digits = 10);
 
 /// Names of all known units (for help text and error messages).
 std::string known_units();

@@ -22,7 +22,7 @@ ComponentInfo HyperbolaEphemeris::info() {
   p.real("perigee_radius", "km", "38011.5 km", "Perigee distance q from the asteroid's centre to Earth's (5.96 R_earth).")
       .above(0);
   p.real("v_inf", "km/s", "5.8414 km/s", "Hyperbolic excess speed (0 gives the parabola).").at_least(0);
-  p.real("gm", "km^3/s^2", "398600.435436 km^3/s^2", "Earth's GM (DE430).").above(0);
+  declare_earth_gm(p);
   p.epoch("perigee_epoch", "2029-04-13T21:46:12.746 TDB", "Epoch of perigee (TDB).");
   p.real("inclination", "deg", "0 deg", "Inclination of the orbit plane to the inertial x-y plane.").range(0, 180);
   p.real("node", "deg", "0 deg", "Longitude of the ascending node.").range(-360, 360);

@@ -23,7 +23,7 @@ ComponentInfo TableEphemeris::info() {
   p.choice("units", {"from_file", "km_s", "km_d", "au_d", "m_s"}, "from_file",
            "Units of a Horizons file without an 'Output units' line.");
   p.boolean("negate", "false", "The table holds the asteroid relative to Earth: negate it.");
-  p.real("gm", "km^3/s^2", "398600.435436 km^3/s^2", "Earth's GM (DE430), published for the tide and torque.").above(0);
+  declare_earth_gm(p);
   i.outputs = ephemeris_outputs();
   return i;
 }

@@ -11,7 +11,7 @@ using namespace tidesurf;
 
 namespace {
 
-constexpr double kGM = 398600.435436e9;  // m^3/s^2
+constexpr double kGM = constants::GM_earth;  // m^3/s^2
 constexpr double kQ = 38011.5e3;         // m
 constexpr double kVinf = 5841.4;         // m/s
 constexpr double kHour = 3600.0, kDay = 86400.0;

@@ -1,7 +1,7 @@
 // Test-local two-body hyperbola for Earth relative to the asteroid (the real ephemeris
 // component lives in components/ephemeris and is not linked by test_spin).
 // Apophis 2029 defaults (DESIGN.md, Ephemeris): perigee q = 38011.5 km, v_inf = 5.8414 km/s,
-// GM_E = 398600.435436 km^3/s^2. Orbit in the inertial x-y plane, perigee at t = 0 with the
+// GM_E = constants::GM_earth. Orbit in the inertial x-y plane, perigee at t = 0 with the
 // asteroid on +x of Earth (so Earth is on -x of the asteroid), motion toward +y (h along +z).
 #pragma once
 
@@ -12,7 +12,7 @@
 namespace tidesurf::test {
 
 struct Hyperbola {
-  double gm = 398600.435436e9;  // m^3/s^2
+  double gm = constants::GM_earth;  // m^3/s^2
   double q = 38011.5e3;         // m
   double v_inf = 5.8414e3;      // m/s
 

@@ -9,7 +9,7 @@
 using namespace tidesurf;
 
 namespace {
-constexpr double kGM = 398600.435436e9;
+constexpr double kGM = constants::GM_earth;
 constexpr double kQ = 38011.5e3;
 
 // Naive exact tide in long double (64-bit mantissa): an independent reference for points where
