@@ -9,6 +9,13 @@
 
 namespace tidesurf::dem {
 
+/// deg: the seed's friction angle, the cut below which facets are simulated. Kim et al. 2023,
+/// Results: "we select 655 surface patches---enough to densely sample the full range of slope
+/// variations and initial slopes below the 35$^\circ$ friction angle"; their Table 1 gives the
+/// assembly's "Angle of Friction & $\phi_f$ & $35.1^\circ$", and their slope bins span "a
+/// range of $[0^{\circ},\ 35^{\circ}]$" (BinEdges::seed).
+inline constexpr double kSeedFrictionAngleDeg = 35.0;
+
 /// How the contact stiffness depends on the pair.
 enum class ContactLaw {
   /// One k_n for every pair (the overlap rule, or k_n given): C_n ~ sqrt(reduced mass).

@@ -8,6 +8,7 @@
 #include "framework/angles.hpp"
 #include "framework/progress.hpp"
 #include "framework/registry.hpp"
+#include "framework/units.hpp"
 
 namespace tidesurf {
 
@@ -57,7 +58,8 @@ ComponentInfo DemPatch::info() {
       "rolling and twisting springs with caps). Writes DIR/patch_<facet>/moved.csv, particles.pvd, result.json "
       "(resurfaced area by the observer of DESIGN.md). Checkpoints every checkpoint_minutes; a rerun resumes.";
   i.parameters.path("tape", "", "Tape of a dynamics run (DIR/tape.bin of an apophis_2029_* scenario).").existing();
-  i.parameters.integer("facet", "-1", "Facet to simulate (-1: the one with the largest slope rise below 35 deg).")
+  i.parameters.integer("facet", "-1", "Facet to simulate (-1: the one with the largest slope rise below the seed's friction angle, " +
+                                          format_quantity(deg_to_rad(dem::kSeedFrictionAngleDeg), "deg") + ").")
       .at_least(-1);
   declare_patch_parameters(i.parameters);
   i.is_output = true;
@@ -80,8 +82,9 @@ void DemPatch::finalize() {
     params_.fail("facet", "the tape has " + std::to_string(tape.facet_count()) + " facets (0 .. " +
                               std::to_string(tape.facet_count() - 1) + ")");
   if (f < 0) {
-    facet_ = pick_facet(tape, 35.0, &spec.initial_slope_deg, &spec.max_slope_change_deg);
-    log(name() + ": facet " + std::to_string(facet_) + " (largest slope rise below 35 deg)");
+    facet_ = pick_facet(tape, dem::kSeedFrictionAngleDeg, &spec.initial_slope_deg, &spec.max_slope_change_deg);
+    log(name() + ": facet " + std::to_string(facet_) + " (largest slope rise below " +
+        format_quantity(deg_to_rad(dem::kSeedFrictionAngleDeg), "deg") + ")");
   } else {
     facet_ = static_cast<std::size_t>(f);
     const FacetSlopes s = facet_slopes(tape, facet_);

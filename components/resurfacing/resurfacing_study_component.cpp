@@ -26,6 +26,7 @@
 #include "framework/registry.hpp"
 #include "framework/runner.hpp"
 #include "framework/sweep.hpp"
+#include "framework/units.hpp"
 #include "framework/work_units.hpp"
 
 namespace tidesurf {
@@ -88,7 +89,7 @@ struct StudySettings {
   std::size_t budget = 0;
   double pilot_fraction = 0.3;
   std::uint64_t seed = 1;
-  double friction_angle_deg = 35;
+  double friction_angle_deg = dem::kSeedFrictionAngleDeg;
   int threads = 1;
   std::size_t replicates = 2000;
   double threshold_pct = 3.0;
@@ -510,7 +511,7 @@ ComponentInfo ResurfacingStudy::info() {
   p.integer("selection_seed", "1", "Seed of the patch draw (and of the bootstrap).").at_least(0);
   p.real("pilot_fraction", "1", "0.3", "Share of the budget spent before the spreads are known (at least two per bin).")
       .range(0.01, 1);
-  p.real("friction_angle", "deg", "35 deg", "Only facets with an initial slope below this are simulated.").range(1, 90);
+  p.real("friction_angle", "deg", format_quantity(deg_to_rad(dem::kSeedFrictionAngleDeg), "deg"), "Only facets with an initial slope below this are simulated.").range(1, 90);
   p.integer("unit_threads", "0", "DEM units run at once on this machine (0: one per core; each unit single-threaded).")
       .at_least(0);
   p.path("response_table", "", "An existing response table (its folder or response.json) to use instead of computing "

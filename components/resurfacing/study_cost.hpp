@@ -76,7 +76,7 @@ struct TablePlan {
   std::size_t budget = 655;        ///< patches
   double pilot_fraction = 0.3;
   std::size_t bins = 56;           ///< (slope, variation) bins: the pilot takes at least two per filled bin
-  double friction_angle_deg = 35;  ///< only slopes below it are simulated
+  double friction_angle_deg = dem::kSeedFrictionAngleDeg;  ///< only slopes below it are simulated
 };
 
 struct TableCost {

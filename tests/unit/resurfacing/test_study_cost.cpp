@@ -8,7 +8,11 @@
 #include <filesystem>
 
 #include "components/dem/bed_builder.hpp"
+#include "components/dem/patch_component.hpp"
+#include "components/resurfacing/resurfacing_study_component.hpp"
 #include "components/resurfacing/study_cost.hpp"
+#include "framework/angles.hpp"
+#include "framework/units.hpp"
 #include "framework/work_units.hpp"
 
 using namespace tidesurf;
@@ -92,7 +96,7 @@ TEST(StudyCost, HandComputedTable) {
   // tilt_reuse 10 deg below a 35 deg friction angle: slopes round to 0, 10, 20 or 30 deg, so at
   // least 4 tilted beds (every |a0| in one bin) and at most one per patch.
   P.tilt_reuse_deg = 10;
-  plan.friction_angle_deg = 35;
+  plan.friction_angle_deg = dem::kSeedFrictionAngleDeg;  // 35 deg
   t = estimate_table_cost(P, 200.0, plan, hand_rate());
   EXPECT_EQ(t.tilted_min, 4u);
   EXPECT_EQ(t.tilted_max, 10u);
@@ -174,4 +178,18 @@ TEST(WorkUnitsLeft, ScheduleOfEqualUnits) {
   EXPECT_DOUBLE_EQ(work_units_left_s(0, {90}, 60, 1), 0);  // past its estimate: ends now
   EXPECT_DOUBLE_EQ(work_units_left_s(4, {}, 30, 3), 60);
   EXPECT_TRUE(std::isnan(work_units_left_s(2, {}, 0, 1)));
+}
+
+TEST(StudyCost, FrictionAngleIsTheSeedsOneConstant) {
+  // The study's declared default, the cost plan's and dem.patch's facet choice all read
+  // dem::kSeedFrictionAngleDeg (no 35 written anywhere else).
+  EXPECT_EQ(dem::kSeedFrictionAngleDeg, 35.0);
+  EXPECT_EQ(TablePlan{}.friction_angle_deg, dem::kSeedFrictionAngleDeg);
+  const ParamSpec* f = ResurfacingStudy::info().parameters.find("friction_angle");
+  ASSERT_NE(f, nullptr);
+  EXPECT_EQ(f->default_text, "35 deg");
+  EXPECT_NEAR(parse_quantity(f->default_text).si, deg_to_rad(dem::kSeedFrictionAngleDeg), 1e-15);
+  const ParamSpec* facet = DemPatch::info().parameters.find("facet");
+  ASSERT_NE(facet, nullptr);
+  EXPECT_NE(facet->description.find("35 deg"), std::string::npos) << facet->description;
 }
