@@ -31,9 +31,15 @@ double slab_volume(double c, double r, double a, double b) {
 }  // namespace
 
 std::vector<double> sample_radii(const BedSpec& spec, std::uint64_t seed) {
-  if (!(spec.r_min > 0) || !(spec.r_max >= spec.r_min) || !(spec.size_slope > 0) ||
-      spec.count == 0)
-    throw std::invalid_argument("BedSpec: need count > 0, 0 < r_min <= r_max, size_slope > 0");
+  auto refuse = [](const char* field, double value, const char* valid) {
+    char v[32];
+    std::snprintf(v, sizeof v, "%g", value);
+    throw DemParamError(field, std::string("BedSpec.") + field + " = " + v + " is invalid: must be " + valid);
+  };
+  if (spec.count == 0) refuse("count", 0.0, "> 0");
+  if (!(spec.r_min > 0)) refuse("r_min", spec.r_min, "> 0 (m)");
+  if (!(spec.r_max >= spec.r_min)) refuse("r_max", spec.r_max, ">= r_min (m)");
+  if (!(spec.size_slope > 0)) refuse("size_slope", spec.size_slope, "> 0");
   std::mt19937_64 rng(seed);
   // Inverse CDF of N(>R) ~ R^-q truncated to [r_min, r_max]:
   // P(>R) = (R^-q - r_max^-q) / (r_min^-q - r_max^-q).

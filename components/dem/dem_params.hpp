@@ -107,7 +107,7 @@ inline PairScale pair_scale(double mu, double mu_ref) {
 const char* to_string(ContactLaw law);
 ContactLaw parse_contact_law(const std::string& name);
 
-/// A DemParams field out of its range; `field` is its name in DemParams (e.g. "eps_n").
+/// A DemParams (or BedSpec) field out of its range; `field` is its name there (e.g. "eps_n").
 struct DemParamError : std::invalid_argument {
   DemParamError(const std::string& field_name, const std::string& message)
       : std::invalid_argument(message), field(field_name) {}

@@ -1,4 +1,6 @@
 #include "components/dem/patch_parameters.hpp"
+
+#include "components/dem/patch_unit.hpp"
 #include "framework/angles.hpp"
 
 #include <algorithm>
@@ -9,8 +11,9 @@
 namespace tidesurf {
 
 namespace {
-// The defaults are the engine's own (DemParams, BedSpec, PatchProtocol): written here in the
-// declared unit, so the two cannot drift apart.
+// The defaults are the engine's own (DemParams, BedSpec, PatchProtocol, QuiescentSkip,
+// PatchUnitSpec): written here in the declared unit, so the two cannot drift apart
+// (PatchParameters.DeclaredDefaultsAreTheStructDefaults checks every key).
 std::string text(double value_in_unit, const std::string& unit = "") {
   char b[64];
   std::snprintf(b, sizeof b, "%.15g", value_in_unit);
@@ -26,6 +29,7 @@ void declare_patch_parameters(ParameterSet& p) {
   const dem::BedSpec b;
   const dem::PatchProtocol P;
   const dem::QuiescentSkip q;
+  const PatchUnitSpec u;
   p.integer("particles", text(static_cast<double>(b.count)), "Spheres in the bed (the seed's 7141 fill 8 x 8 m about 0.6 m deep; ~35000 for 3 m).")
       .range(2, 1e7);
   p.real("box", "m", text(d.Lx, "m"), "Side of the square periodic patch (Lx = Ly).").above(0);
@@ -62,9 +66,9 @@ void declare_patch_parameters(ParameterSet& p) {
   p.real("tilt_time", "h", text(P.tilt_time / 3600, "h"), "Time over which the acceleration turns from the bed normal to the facet's.").at_least(0);
   p.real("settle_time", "h", text(P.settle_time / 3600, "h"), "Settling under the facet's initial acceleration before the encounter.").at_least(0);
   p.real("threshold", "1", text(P.threshold), "A grain moved significantly when its displacement exceeds threshold x R.").above(0);
-  p.real("top_layer", "1", "3", "Depth of the observed top layer, in units of R_max.").above(0);
+  p.real("top_layer", "1", text(u.top_layer_factor), "Depth of the observed top layer, in units of R_max.").above(0);
   p.real("record_interval", "s", text(P.record_interval, "s"), "Rows of moved.csv during the encounter.").above(0);
-  p.real("snapshot_interval", "s", "0 s", "Particle snapshots in particles.pvd (0: none; < 0: start and end only).");
+  p.real("snapshot_interval", "s", text(u.snapshot_interval, "s"), "Particle snapshots in particles.pvd (0: none; < 0: start and end only).");
   p.real("checkpoint_minutes", "min", text(P.checkpoint_minutes, "min"), "Wall time between checkpoints of the bed build, tilt, settle and encounter (0: stage ends only); a rerun resumes from the last.").at_least(0);
   p.real("tilt_reuse", "deg", text(P.tilt_reuse_deg, "deg"),
          "Shortcut: patches whose initial slope rounds to the same value at this step (and |g| within 1 %) reuse "

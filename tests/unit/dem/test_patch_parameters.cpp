@@ -3,17 +3,33 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <functional>
+#include <map>
+#include <string>
+
+#include "components/dem/bed_builder.hpp"
 #include "components/dem/patch_parameters.hpp"
+#include "components/dem/patch_unit.hpp"
 #include "framework/errors.hpp"
 
 using namespace tidesurf;
 
 namespace {
-dem::PatchProtocol protocol_of(const std::string& yaml) {
+Parameters parameters_of(const std::string& yaml) {
   ParameterSet set;
   declare_patch_parameters(set);
-  const Parameters p = validate_parameters(set, YAML::Load(yaml), "scenario.yaml", "components.patch", ".", {});
-  return patch_protocol_from(p, "out");
+  return validate_parameters(set, YAML::Load(yaml), "scenario.yaml", "components.patch", ".", {});
+}
+dem::PatchProtocol protocol_of(const std::string& yaml) { return patch_protocol_from(parameters_of(yaml), "out"); }
+
+// The InputError a scenario gets for `yaml`; "" when it is accepted.
+std::string refusal(const std::string& yaml) {
+  try {
+    protocol_of(yaml);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
 }
 }  // namespace
 
@@ -37,4 +53,151 @@ TEST(PatchParameters, SeedTableAndCarvedBedAreParsed) {
   EXPECT_DOUBLE_EQ(P.params.seed_damping_min, 20.0);
   EXPECT_EQ(P.bed.preparation, dem::BedPreparation::carved);
   EXPECT_EQ(P.bed.pile.count, 5000u);
+}
+
+TEST(PatchParameters, DeclaredDefaultsAreTheStructDefaults) {
+  // Every declared key, read at its default, against the engine's struct default (the one place
+  // the defaults are written). A key added to the declaration without a row here fails.
+  ParameterSet set;
+  declare_patch_parameters(set);
+  const Parameters p = parameters_of("{}");
+  const dem::PatchProtocol P = patch_protocol_from(p, "out");
+  const dem::DemParams d;
+  const dem::BedSpec b;
+  const dem::PatchProtocol D;
+  const PatchUnitSpec u;
+  using Num = std::pair<double, double>;  // (from the declaration, from the struct)
+  const std::map<std::string, std::function<Num()>> rows = {
+      {"particles", [&] { return Num(double(P.bed.count), double(b.count)); }},
+      {"box", [&] { return Num(P.params.Lx, d.Lx); }},
+      {"pile_grains", [&] { return Num(double(P.bed.pile.count), double(b.pile.count)); }},
+      {"r_min", [&] { return Num(P.bed.r_min, b.r_min); }},
+      {"r_max", [&] { return Num(P.bed.r_max, b.r_max); }},
+      {"size_slope", [&] { return Num(P.bed.size_slope, b.size_slope); }},
+      {"bulk_density", [&] { return Num(P.bed.bulk_density, b.bulk_density); }},
+      {"seed", [&] { return Num(double(P.seed), double(D.seed)); }},
+      {"eps_n", [&] { return Num(P.params.eps_n, d.eps_n); }},
+      {"eps_t", [&] { return Num(P.params.eps_t, d.eps_t); }},
+      {"mu_s", [&] { return Num(P.params.mu_s, d.mu_s); }},
+      {"mu_r", [&] { return Num(P.params.mu_r, d.mu_r); }},
+      {"mu_t", [&] { return Num(P.params.mu_t, d.mu_t); }},
+      {"beta", [&] { return Num(P.params.beta, d.beta); }},
+      {"seed_damping_min", [&] { return Num(P.params.seed_damping_min, d.seed_damping_min); }},
+      {"expected_speed", [&] { return Num(P.params.expected_speed, d.expected_speed); }},
+      {"max_overlap", [&] { return Num(P.params.max_overlap_fraction, d.max_overlap_fraction); }},
+      {"k_n", [&] { return Num(P.params.k_n, d.k_n); }},
+      {"steps_per_collision", [&] { return Num(P.params.steps_per_collision, d.steps_per_collision); }},
+      {"dt", [&] { return Num(P.params.dt, d.dt); }},
+      {"tilt_time", [&] { return Num(P.tilt_time, D.tilt_time); }},
+      {"settle_time", [&] { return Num(P.settle_time, D.settle_time); }},
+      {"threshold", [&] { return Num(P.threshold, D.threshold); }},
+      {"top_layer", [&] { return Num(p.real("top_layer"), u.top_layer_factor); }},
+      {"record_interval", [&] { return Num(P.record_interval, D.record_interval); }},
+      {"snapshot_interval", [&] { return Num(p.real("snapshot_interval"), u.snapshot_interval); }},
+      {"checkpoint_minutes", [&] { return Num(P.checkpoint_minutes, D.checkpoint_minutes); }},
+      {"tilt_reuse", [&] { return Num(P.tilt_reuse_deg, D.tilt_reuse_deg); }},
+      {"quiescent_skip", [&] { return Num(P.quiescent.wake_change, D.quiescent.wake_change); }},
+      {"quiescent_all_stages", [&] { return Num(P.quiescent_all_stages, D.quiescent_all_stages); }},
+      {"rest_speed", [&] { return Num(P.quiescent.rest_speed, D.quiescent.rest_speed); }},
+      {"rest_acceleration", [&] { return Num(P.quiescent.rest_acceleration, D.quiescent.rest_acceleration); }},
+      {"skip_displacement", [&] { return Num(P.quiescent.skip_displacement, D.quiescent.skip_displacement); }},
+      {"freeze_depth", [&] { return Num(P.freeze_depth, D.freeze_depth); }},
+      {"threads", [&] { return Num(P.threads, D.threads); }},
+  };
+  for (const ParamSpec& spec : set.specs()) {
+    if (spec.key == "preparation") {
+      EXPECT_EQ(P.bed.preparation, b.preparation);
+    } else if (spec.key == "contact_law") {
+      EXPECT_EQ(P.params.contact_law, d.contact_law);
+    } else if (spec.key == "self_gravity") {
+      EXPECT_EQ(P.self_gravity.mode, D.self_gravity.mode);
+    } else if (spec.key == "cache_dir") {
+      EXPECT_EQ(P.cache_dir, "out/bed_cache");  // no struct default: the run folder's
+    } else {
+      const auto row = rows.find(spec.key);
+      ASSERT_NE(row, rows.end()) << "declared key '" << spec.key << "' has no struct default in this test";
+      const auto [declared, engine] = row->second();
+      // Written in the declared unit with 15 digits and converted back: equal to rounding.
+      EXPECT_DOUBLE_EQ(declared, engine) << spec.key << " (declared " << spec.default_text << ")";
+    }
+  }
+}
+
+TEST(PatchParameters, EveryEngineFieldRefusalNamesThatField) {
+  // dem::validate: each DemParams field set out of range is reported as itself.
+  const std::vector<std::pair<std::string, std::function<void(dem::DemParams&)>>> bad = {
+      {"Lx", [](dem::DemParams& d) { d.Lx = 0; }},
+      {"Ly", [](dem::DemParams& d) { d.Ly = -1; }},
+      {"ceiling", [](dem::DemParams& d) { d.ceiling = 0; }},
+      {"eps_n", [](dem::DemParams& d) { d.eps_n = 1.5; }},
+      {"eps_t", [](dem::DemParams& d) { d.eps_t = 0; }},
+      {"mu_s", [](dem::DemParams& d) { d.mu_s = -0.1; }},
+      {"mu_r", [](dem::DemParams& d) { d.mu_r = -0.1; }},
+      {"mu_t", [](dem::DemParams& d) { d.mu_t = -0.1; }},
+      {"beta", [](dem::DemParams& d) { d.beta = 0; }},
+      {"expected_speed", [](dem::DemParams& d) { d.expected_speed = 0; }},
+      {"max_overlap_fraction", [](dem::DemParams& d) { d.max_overlap_fraction = 0.1; }},
+      {"k_n", [](dem::DemParams& d) { d.k_n = -1; }},
+      {"seed_damping_min", [](dem::DemParams& d) { d.seed_damping_min = 0; }},
+      {"steps_per_collision", [](dem::DemParams& d) { d.steps_per_collision = 0; }},
+      {"dt", [](dem::DemParams& d) { d.dt = -1e-3; }},
+      {"skin", [](dem::DemParams& d) { d.skin = 0; }},
+      {"overlap_stop_fraction", [](dem::DemParams& d) { d.overlap_stop_fraction = 0; }},
+      {"energy_growth_tolerance", [](dem::DemParams& d) { d.energy_growth_tolerance = 0; }},
+      {"energy_check_interval", [](dem::DemParams& d) { d.energy_check_interval = 0; }},
+  };
+  for (const auto& [field, spoil] : bad) {
+    dem::DemParams d;
+    spoil(d);
+    try {
+      dem::validate(d);
+      ADD_FAILURE() << field << ": accepted";
+    } catch (const dem::DemParamError& e) {
+      EXPECT_EQ(e.field, field);
+      EXPECT_EQ(std::string(e.what()).rfind("DemParams." + field + " = ", 0), 0u) << e.what();
+    }
+  }
+  // The bed: each BedSpec field likewise (sample_radii is where a bed starts).
+  const std::vector<std::pair<std::string, std::function<void(dem::BedSpec&)>>> bad_bed = {
+      {"count", [](dem::BedSpec& b) { b.count = 0; }},
+      {"r_min", [](dem::BedSpec& b) { b.r_min = 0; }},
+      {"r_max", [](dem::BedSpec& b) { b.r_max = 0.5 * b.r_min; }},
+      {"size_slope", [](dem::BedSpec& b) { b.size_slope = 0; }},
+  };
+  for (const auto& [field, spoil] : bad_bed) {
+    dem::BedSpec b;
+    spoil(b);
+    try {
+      dem::sample_radii(b, 1);
+      ADD_FAILURE() << field << ": accepted";
+    } catch (const dem::DemParamError& e) {
+      EXPECT_EQ(e.field, field);
+      EXPECT_EQ(std::string(e.what()).rfind("BedSpec." + field + " = ", 0), 0u) << e.what();
+    }
+  }
+}
+
+TEST(PatchParameters, ScenarioRefusalNamesTheKeyOfEachClass) {
+  // One bad value per class of parameter (box, bed, contact, stiffness, protocol, shortcuts):
+  // the message names that key, never another one (the engine's first field, eps_n, included).
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {"box", "box: 0.5 m\n"},                                   // box: too small for r_max
+      {"r_max", "r_min: 10 cm\nr_max: 8 cm\n"},                  // bed
+      {"particles", "particles: 1\n"},                           // bed
+      {"eps_t", "eps_t: 1.2\n"},                                 // contact: restitution
+      {"mu_r", "mu_r: -1\n"},                                    // contact: friction
+      {"beta", "beta: 0\n"},                                     // contact: shape
+      {"max_overlap", "max_overlap: 0.15\n"},                    // stiffness, engine refusal
+      {"steps_per_collision", "steps_per_collision: 2\n"},       // stiffness
+      {"seed_damping_min", "seed_damping_min: 0 kg/s\n"},        // stiffness (seed table)
+      {"tilt_time", "tilt_time: -1 h\n"},                        // protocol
+      {"threshold", "threshold: 0\n"},                           // observer
+      {"rest_acceleration", "quiescent_skip: 1e-4\nrest_acceleration: 1e-4\n"},  // shortcut
+  };
+  for (const auto& [key, yaml] : cases) {
+    const std::string what = refusal(yaml);
+    ASSERT_FALSE(what.empty()) << key << ": accepted";
+    EXPECT_NE(what.find(key), std::string::npos) << key << ": " << what;
+    if (key != "eps_t") EXPECT_EQ(what.find("eps_n"), std::string::npos) << key << ": " << what;
+  }
 }
