@@ -84,7 +84,7 @@ class Component {
   virtual std::vector<std::string> plan(const std::vector<int>& /*cores*/) const { return {}; }
   /// Lines for the end-of-run summary (e.g. "mean slope 12.3 deg").
   virtual std::vector<std::string> summary() const { return {}; }
-  /// Named numbers of the run (e.g. {"global_resurfaced_pct", 1.1}); a sweep tables them
+  /// Named numbers of the run (e.g. {"global_expected_resurfacing_pct", 1.1}); a sweep tables them
   /// per case in DIR/cases.csv, prefixed with the component's name.
   virtual std::vector<std::pair<std::string, double>> summary_values() const { return {}; }
 

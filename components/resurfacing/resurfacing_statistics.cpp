@@ -230,7 +230,7 @@ ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slo
     s.area_m2 += area[f];
     weighted += area[f] * value[k];
   }
-  s.global_pct = s.area_m2 > 0.0 ? weighted / s.area_m2 : std::nan("");
+  s.global_expected_resurfacing_pct = s.area_m2 > 0.0 ? weighted / s.area_m2 : std::nan("");
 
   // Per class: area-weighted mean, then the area-weighted spread about it (two passes).
   for (int c = 0; c < 3; ++c) {
@@ -268,8 +268,8 @@ ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slo
 
 Json ResurfacingSummary::to_json() const {
   Json j = Json::object();
-  j["global_expected_resurfacing_pct"] = number_or_null(global_pct);
-  j["global_expected_resurfaced_fraction"] = number_or_null(global_pct / 100.0);
+  j["global_expected_resurfacing_pct"] = number_or_null(global_expected_resurfacing_pct);
+  j["global_expected_resurfaced_fraction"] = number_or_null(global_expected_resurfacing_pct / 100.0);
   j["threshold_pct"] = threshold_pct;
   j["facets"] = facet_pct.size();
   j["area_m2"] = area_m2;

@@ -101,7 +101,7 @@ struct ResurfacingSummary {
   std::vector<double> facet_se_pct;
   std::vector<int> facet_class;   ///< slope class per facet, -1 without a slope
   std::vector<int> facet_bin;     ///< bin (row-major index) each facet took its value from, -1 lofting
-  double global_pct = 0.0;        ///< area-weighted mean over non-lofting facets, %
+  double global_expected_resurfacing_pct = 0.0;  ///< area-weighted mean over non-lofting facets, %
   double area_m2 = 0.0;           ///< area of the non-lofting facets
   std::array<ClassSummary, 3> classes;
   double threshold_pct = 3.0;

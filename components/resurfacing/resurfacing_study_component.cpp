@@ -629,8 +629,11 @@ void ResurfacingStudy::finalize() {
   summary_lines_ = m.lines;
   summary_lines_.push_back("wrote " + shared + "/summary.json, resurfacing_map.png and " + run.table.dir +
                            "/ (patches.csv, bins.csv, response.json)");
-  values_ = {{"global_pct", m.summary.global_pct}, {"global_pct_lo95", m.intervals[0].lo},
-             {"global_pct_hi95", m.intervals[0].hi}, {"patches", double(run.table.patches.size())}};
+  // The names of summary.json (global_expected_resurfacing_pct and its _95 interval).
+  values_ = {{"global_expected_resurfacing_pct", m.summary.global_expected_resurfacing_pct},
+             {"global_expected_resurfacing_pct_95_lo", m.intervals[0].lo},
+             {"global_expected_resurfacing_pct_95_hi", m.intervals[0].hi},
+             {"patches", double(run.table.patches.size())}};
   for (int k = 0; k < 3; ++k) {
     std::string key = slope_class_name(k);
     values_.emplace_back(key + "_mean_pct", m.summary.classes[k].mean_pct);

@@ -21,6 +21,7 @@
 
 using namespace tidesurf::testing_cli;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -99,6 +100,11 @@ TEST(Study, ThreeOrientationsShareOneTableThatASecondScenarioReusesAndOtherDemPa
   EXPECT_EQ(table.at("dem_parameters").at("particles").get<std::string>(), "50");
   EXPECT_THAT(table.at("engine").get<std::string>(), HasSubstr("git"));
   EXPECT_THAT(read(dir + "/out/response/bins.csv"), HasSubstr("count,mean_pct,std_pct,se_pct"));
+  // The sweep's table uses summary.json's name for the global fraction (one name, issue 17).
+  const std::string cases_csv = read(dir + "/out/cases.csv");
+  EXPECT_THAT(cases_csv, HasSubstr("study.global_expected_resurfacing_pct,study.global_expected_resurfacing_pct_95_lo,"
+                                   "study.global_expected_resurfacing_pct_95_hi"));
+  EXPECT_THAT(cases_csv, Not(HasSubstr("global_pct")));
 
   // The three orientations name the same table and carry the maps with their errors.
   std::vector<std::vector<double>> pct;
@@ -106,6 +112,7 @@ TEST(Study, ThreeOrientationsShareOneTableThatASecondScenarioReusesAndOtherDemPa
     const tidesurf::Json s = tidesurf::read_json_file(dir + "/out/" + c + "/summary.json");
     EXPECT_EQ(s.at("response_table").at("dem_digest").get<std::string>(), digest) << c;
     EXPECT_EQ(s.at("global_expected_resurfacing_pct_95").size(), 2u) << c;
+    EXPECT_TRUE(s.contains("global_expected_resurfacing_pct")) << c;
     EXPECT_TRUE(s.at("binning").contains("facets_zero_filled")) << c;
     const auto a = tidesurf::read_cell_arrays(dir + "/out/" + c + "/surface.vtp",
                                               {"expected_resurfacing_pct", "expected_resurfacing_se_pct", "slope_deg"});

@@ -126,7 +126,7 @@ TEST(ResurfacingStatistics, ExtrapolationAndClassFigures) {
   }
   EXPECT_EQ(s.facet_class, (std::vector<int>{0, 2, 2, 0, 0, 1, 1, 1, 0, 2}));
   // Global: non-lofting area 11 m^2, sum a p = 2 + 16 + 8 + 2 + 0 + 6 + 4 + 2 + 1 = 41.
-  EXPECT_NEAR(s.global_pct, 41.0 / 11.0, kTol);
+  EXPECT_NEAR(s.global_expected_resurfacing_pct, 41.0 / 11.0, kTol);
   EXPECT_NEAR(s.area_m2, 11.0, kTol);
   EXPECT_EQ(s.lofting, 1u);
   EXPECT_NEAR(s.lofting_area_m2, 5.0, kTol);
@@ -169,7 +169,7 @@ TEST(ResurfacingStatistics, ExtrapolationAndClassFigures) {
 TEST(ResurfacingStatistics, EmptyClassesAndBadInput) {
   const auto t = bin_patch_results({{1.0, 0.0, 2.0}});
   const auto s = extrapolate(t, {3.0}, {0.0}, {1.0}, {});
-  EXPECT_NEAR(s.global_pct, 2.0, kTol);
+  EXPECT_NEAR(s.global_expected_resurfacing_pct, 2.0, kTol);
   EXPECT_TRUE(std::isnan(s.classes[kSlopeHigh].mean_pct));
   EXPECT_TRUE(s.to_json().at("classes").at("high").at("mean_pct").is_null());
   try {
