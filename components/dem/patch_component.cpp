@@ -15,33 +15,26 @@ namespace tidesurf {
 namespace {
 // Slope of a tape sample, deg.
 double slope_of(const Vec3& a_patch) { return rad_to_deg(patch_slope(a_patch)); }
+}  // namespace
 
-// A facet's slope history on the tape, deg.
-struct FacetSlopes {
-  double initial = 0;
-  double max_rise = 0;        ///< largest rise above the initial slope (>= 0)
-  double extreme_change = 0;  ///< signed change of largest magnitude (as in facets.csv)
-};
-
-FacetSlopes facet_slopes(const Tape& tape, std::size_t f) {
-  FacetSlopes s;
-  s.initial = slope_of(tape.sample(f, 0));
+TapeFacetSlopes tape_facet_slopes(const Tape& tape, std::size_t f) {
+  TapeFacetSlopes s;
+  s.initial_slope_deg = slope_of(tape.sample(f, 0));
   for (std::size_t k = 1; k < tape.sample_count(); ++k) {
-    const double c = slope_of(tape.sample(f, k)) - s.initial;
-    s.max_rise = std::max(s.max_rise, c);
-    if (std::fabs(c) > std::fabs(s.extreme_change)) s.extreme_change = c;
+    const double c = slope_of(tape.sample(f, k)) - s.initial_slope_deg;
+    s.max_slope_rise_deg = std::max(s.max_slope_rise_deg, c);
+    if (std::fabs(c) > std::fabs(s.max_slope_change_deg)) s.max_slope_change_deg = c;
   }
   return s;
 }
-}  // namespace
 
-std::size_t pick_facet(const Tape& tape, double max_slope_deg, double* initial, double* change) {
+std::size_t pick_facet(const Tape& tape, double max_slope_deg) {
   std::size_t best = 0;
   double best_rise = -1e300;
   for (std::size_t f = 0; f < tape.facet_count(); ++f) {
     if (!(slope_of(tape.sample(f, 0)) < max_slope_deg) || tape.sample(f, 0).z() >= 0) continue;
-    const FacetSlopes s = facet_slopes(tape, f);
-    if (s.max_rise > best_rise) best_rise = s.max_rise, best = f, *initial = s.initial, *change = s.max_rise;
+    const double rise = tape_facet_slopes(tape, f).max_slope_rise_deg;
+    if (rise > best_rise) best_rise = rise, best = f;
   }
   return best;
 }
@@ -81,15 +74,15 @@ void DemPatch::finalize() {
   if (f >= static_cast<long>(tape.facet_count()))
     params_.fail("facet", "the tape has " + std::to_string(tape.facet_count()) + " facets (0 .. " +
                               std::to_string(tape.facet_count() - 1) + ")");
+  facet_ = f < 0 ? pick_facet(tape, dem::kSeedFrictionAngleDeg) : static_cast<std::size_t>(f);
+  const TapeFacetSlopes s = tape_facet_slopes(tape, facet_);
+  spec.initial_slope_deg = s.initial_slope_deg;
+  spec.max_slope_change_deg = s.max_slope_change_deg;  // signed, as facets.csv, whichever way it was chosen
   if (f < 0) {
-    facet_ = pick_facet(tape, dem::kSeedFrictionAngleDeg, &spec.initial_slope_deg, &spec.max_slope_change_deg);
+    char rise[32];
+    std::snprintf(rise, sizeof rise, "%.3f", s.max_slope_rise_deg);
     log(name() + ": facet " + std::to_string(facet_) + " (largest slope rise below " +
-        format_quantity(deg_to_rad(dem::kSeedFrictionAngleDeg), "deg") + ")");
-  } else {
-    facet_ = static_cast<std::size_t>(f);
-    const FacetSlopes s = facet_slopes(tape, facet_);
-    spec.initial_slope_deg = s.initial;
-    spec.max_slope_change_deg = s.extreme_change;
+        format_quantity(deg_to_rad(dem::kSeedFrictionAngleDeg), "deg") + ": max_slope_rise_deg " + rise + ")");
   }
   spec.facet = facet_;
   spec.out_dir = ctx_.out_dir;

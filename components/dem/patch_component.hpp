@@ -21,7 +21,18 @@ class DemPatch : public Component {
   std::size_t facet_ = 0;
 };
 
-/// The facet of a tape with the largest slope rise among those below `max_slope_deg`.
-std::size_t pick_facet(const Tape& tape, double max_slope_deg, double* initial_slope_deg, double* change_deg);
+/// A facet's slope history on a tape, deg (patch_slope of every sample).
+struct TapeFacetSlopes {
+  double initial_slope_deg = 0;
+  /// Signed change of largest magnitude from the initial slope: the max_slope_change_deg of
+  /// facets.csv, surface.vtp and result.json (one meaning everywhere).
+  double max_slope_change_deg = 0;
+  double max_slope_rise_deg = 0;  ///< largest rise above the initial slope (>= 0): how facet -1 is chosen
+};
+TapeFacetSlopes tape_facet_slopes(const Tape& tape, std::size_t facet);
+
+/// The facet of a tape with the largest max_slope_rise_deg among those (pressed on the surface)
+/// whose initial slope is below `max_slope_deg`.
+std::size_t pick_facet(const Tape& tape, double max_slope_deg);
 
 }  // namespace tidesurf

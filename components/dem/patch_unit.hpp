@@ -17,7 +17,8 @@ struct PatchUnitSpec {
   std::string out_dir;              ///< the unit writes out_dir/patch_<facet>/
   double snapshot_interval = 0.0;   ///< s between particle snapshots (0: none, < 0: start and end only)
   double top_layer_factor = 3.0;    ///< observer: top layer depth in R_max
-  double initial_slope_deg = 0, max_slope_change_deg = 0;  ///< the facet's, for result.json
+  /// The facet's, for result.json; max_slope_change_deg is the signed change of largest magnitude.
+  double initial_slope_deg = 0, max_slope_change_deg = 0;
 };
 
 struct PatchUnitResult {
