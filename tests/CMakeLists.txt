@@ -14,6 +14,7 @@ set(TIDESURF_TEST_LINKS_gravity body gravity)
 set(TIDESURF_TEST_LINKS_spin spin)
 set(TIDESURF_TEST_LINKS_dem dem surface resurfacing output body)  # resurfacing holds the study (figures, surface files)
 set(TIDESURF_TEST_LINKS_surface body gravity surface)
+set(TIDESURF_TEST_LINKS_output body gravity ephemeris spin surface output)  # a small real run feeds the writers
 
 file(GLOB _dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/integration)
 foreach(dir IN LISTS _dirs)

@@ -1,5 +1,6 @@
-// The acceleration tape (components/surface/tape_format.*): bit-exact round trip, the patch
-// frame rules, interpolation, and clear errors for damaged files.
+// The acceleration tape (components/surface/tape_format.*) and the patch frame and slope
+// (patch_frame.hpp): bit-exact round trip, the frame rules, interpolation, clear errors for
+// damaged files, and patch_slope against the body-frame facet_slope.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -10,14 +11,25 @@
 #include <limits>
 #include <random>
 
+#include <zlib.h>
+
+#include "components/surface/effective_acceleration.hpp"
+#include "components/surface/patch_frame.hpp"
 #include "components/surface/tape_format.hpp"
 #include "framework/angles.hpp"
-#include "tests/integration/cli_helpers.hpp"
 
 using namespace tidesurf;
 using ::testing::HasSubstr;
 
 namespace {
+
+// A fresh folder of this test (ctest runs each test as its own process, in parallel).
+std::string temp_dir(const std::string& name) {
+  const auto dir = std::filesystem::path(::testing::TempDir()) / ("tidesurf_unit_tape_" + name);
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  return dir.string();
+}
 
 std::vector<PatchFrame> some_frames(std::size_t n, std::mt19937_64& g) {
   std::normal_distribution<double> d;
@@ -73,8 +85,8 @@ void put_bytes(const std::string& path, const std::vector<char>& b) {
 
 }  // namespace
 
-TEST(DynamicsTape, RoundTripIsBitExact) {
-  const std::string dir = testing_cli::temp_dir("tape_roundtrip");
+TEST(TapeFormat, RoundTripIsBitExact) {
+  const std::string dir = temp_dir("tape_roundtrip");
   const std::string path = dir + "/tape.bin";
   const Written w = write_tape(path, 17, 9);
   EXPECT_FALSE(std::filesystem::exists(path + ".tmp"));
@@ -100,8 +112,8 @@ TEST(DynamicsTape, RoundTripIsBitExact) {
   EXPECT_TRUE(same_bits(h.a[4].y(), w.rows[4][5].y()));
 }
 
-TEST(DynamicsTape, InterpolatesLinearlyAndRefusesOutsideTheSpan) {
-  const std::string dir = testing_cli::temp_dir("tape_interp");
+TEST(TapeFormat, InterpolatesLinearlyAndRefusesOutsideTheSpan) {
+  const std::string dir = temp_dir("tape_interp");
   const Written w = write_tape(dir + "/tape.bin", 3, 4);
   const Tape t = Tape::read(dir + "/tape.bin");
   const double tm = 0.25 * w.times[2] + 0.75 * w.times[3];
@@ -124,8 +136,8 @@ TEST(DynamicsTape, InterpolatesLinearlyAndRefusesOutsideTheSpan) {
   }
 }
 
-TEST(DynamicsTape, DamagedFilesGiveClearErrors) {
-  const std::string dir = testing_cli::temp_dir("tape_bad");
+TEST(TapeFormat, DamagedFilesGiveClearErrors) {
+  const std::string dir = temp_dir("tape_bad");
   const std::string good = dir + "/tape.bin";
   write_tape(good, 5, 6);
   const std::vector<char> b = bytes_of(good);
@@ -161,8 +173,36 @@ TEST(DynamicsTape, DamagedFilesGiveClearErrors) {
   EXPECT_THAT(error_reading(dir + "/long.bin"), HasSubstr("1 unexpected bytes after the last record"));
 }
 
-TEST(DynamicsTape, WriterRefusesBadRecordsAndLeavesNoHalfFile) {
-  const std::string dir = testing_cli::temp_dir("tape_writer");
+TEST(TapeFormat, HeaderFieldsSitWhereTheFormatSaysAndANewerVersionIsRefused) {
+  const std::string dir = temp_dir("tape_header");
+  write_tape(dir + "/tape.bin", 4, 3);
+  std::vector<char> b = bytes_of(dir + "/tape.bin");
+  ASSERT_GE(b.size(), 64u);
+  auto u32 = [&](std::size_t off) { std::uint32_t v; std::memcpy(&v, b.data() + off, 4); return v; };
+  auto u64 = [&](std::size_t off) { std::uint64_t v; std::memcpy(&v, b.data() + off, 8); return v; };
+  EXPECT_EQ(std::string(b.data(), 8), "TIDETAPE");
+  EXPECT_EQ(u32(8), Tape::kVersion);
+  EXPECT_EQ(u32(12), 64u);
+  EXPECT_EQ(u64(16), 4u);                   // facets
+  EXPECT_EQ(u64(24), 3u);                   // samples
+  EXPECT_EQ(u32(32), 1u);                   // net acceleration, 3 float64 per facet
+  EXPECT_EQ(u32(36), 1u);                   // time-major
+  EXPECT_EQ(u64(48), 72 * 4 + 3 * (8 + 24 * 4));  // payload bytes
+  EXPECT_EQ(b.size(), 64 + u64(48));
+  EXPECT_EQ(u32(60), static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(b.data()), 60)));
+  EXPECT_EQ(u32(40), static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(b.data() + 64),
+                                                      static_cast<uInt>(b.size() - 64))));
+  // A tape from a newer writer, its header otherwise intact: refused by version, not by checksum.
+  const std::uint32_t v2 = Tape::kVersion + 1;
+  std::memcpy(b.data() + 8, &v2, 4);
+  const auto crc = static_cast<std::uint32_t>(crc32(0L, reinterpret_cast<const Bytef*>(b.data()), 60));
+  std::memcpy(b.data() + 60, &crc, 4);
+  put_bytes(dir + "/v2.bin", b);
+  EXPECT_THAT(error_reading(dir + "/v2.bin"), HasSubstr("format version 2 is not supported"));
+}
+
+TEST(TapeFormat, WriterRefusesBadRecordsAndLeavesNoHalfFile) {
+  const std::string dir = temp_dir("tape_writer");
   std::mt19937_64 g(1);
   {
     TapeWriter w(dir + "/tape.bin", some_frames(2, g));
@@ -175,7 +215,7 @@ TEST(DynamicsTape, WriterRefusesBadRecordsAndLeavesNoHalfFile) {
   EXPECT_FALSE(std::filesystem::exists(dir + "/tape.bin.tmp"));
 }
 
-TEST(DynamicsTape, PatchFrameFollowsTheDownslopeDirection) {
+TEST(TapeFormat, PatchFrameFollowsTheDownslopeDirection) {
   // A facet tilted by 20 deg about y under a_net = -g z: downslope is along the tangential
   // part of a_net, so the initial patch acceleration is (g sin 20, 0, -g cos 20).
   const double th = deg_to_rad(20.0), gz = 1e-4;
@@ -185,7 +225,7 @@ TEST(DynamicsTape, PatchFrameFollowsTheDownslopeDirection) {
   EXPECT_NEAR(p.x(), gz * std::sin(th), 1e-18);
   EXPECT_NEAR(p.y(), 0.0, 1e-18);
   EXPECT_NEAR(p.z(), -gz * std::cos(th), 1e-18);
-  EXPECT_NEAR(std::atan2(p.x(), -p.z()), th, 1e-14);  // initial slope
+  EXPECT_NEAR(patch_slope(p), th, 1e-14);  // initial slope
   EXPECT_NEAR(f.z.cross(f.x).dot(f.y), 1.0, 1e-15);    // right-handed
   EXPECT_NEAR((f.to_body(p) - Vec3(0, 0, -gz)).norm(), 0.0, 1e-18);
   // Flat facet: x is the body axis least aligned with n, projected (here n = z: x = body x).
@@ -195,4 +235,32 @@ TEST(DynamicsTape, PatchFrameFollowsTheDownslopeDirection) {
   const PatchFrame zero = patch_frame(Vec3(0.0, 1.0, 0.0), Vec3::Zero());
   EXPECT_NEAR(zero.x.dot(zero.z), 0.0, 1e-15);
   EXPECT_TRUE(zero.x.allFinite());
+}
+
+TEST(PatchFrame, PatchSlopeIsTheFacetSlopeInThePatchFrame) {
+  // The same angle from either side: body-frame (normal, a_net) or patch-frame components, to
+  // a few ulps of the angle (the frame's rotation rounds); lofting exactly when above pi/2.
+  std::mt19937_64 g(7);
+  std::normal_distribution<double> d;
+  double worst = 0;
+  for (int i = 0; i < 2000; ++i) {
+    const Vec3 n = Vec3(d(g), d(g), d(g)).normalized();
+    const Vec3 a = 1e-4 * Vec3(d(g), d(g), d(g));
+    const PatchFrame f = patch_frame(n, a);
+    const FacetSlope body = facet_slope(n, a);
+    const double patch = patch_slope(f.to_patch(a));
+    worst = std::max(worst, std::fabs(patch - body.slope));
+    EXPECT_EQ(patch > constants::pi / 2, body.lofting) << i;
+  }
+  EXPECT_LT(worst, 1e-14);
+  // Cardinal cases, exact: pressed straight down, sideways, pulled straight off.
+  EXPECT_EQ(patch_slope(Vec3(0, 0, -1)), 0.0);
+  EXPECT_EQ(patch_slope(Vec3(1, 0, 0)), constants::pi / 2);
+  EXPECT_EQ(patch_slope(Vec3(0, 0, 1)), constants::pi);
+  EXPECT_EQ(patch_slope(Vec3(1, 0, -1)), constants::pi / 4);
+  // It is the expression the DEM patch and the response table used before (bitwise).
+  for (int i = 0; i < 100; ++i) {
+    const Vec3 a(d(g), d(g), d(g));
+    EXPECT_EQ(patch_slope(a), std::atan2(std::hypot(a.x(), a.y()), -a.z())) << i;
+  }
 }
