@@ -15,6 +15,7 @@
 #include "components/gravity/mascon_field.hpp"
 #include "components/gravity/point_mass_field.hpp"
 #include "components/gravity/polyhedron_field.hpp"
+#include "components/surface/effective_acceleration.hpp"
 #include "framework/angles.hpp"
 
 using namespace tidesurf;
@@ -48,9 +49,9 @@ std::vector<double> slopes_deg(const BodyModel& b, const std::vector<FieldValue>
   for (std::size_t f = 0; f < g.size(); ++f) {
     const Vec3& r = b.centroids[f];
     const Vec3 a = g[f].acceleration - w.cross(w.cross(r));
-    if (b.normals[f].dot(a) > 0.0) ++*lofting;
-    const double c = std::clamp(-b.normals[f].dot(a.normalized()), -1.0, 1.0);
-    s[f] = rad_to_deg(std::acos(c));
+    const FacetSlope slope = facet_slope(b.normals[f], a);  // the run's slope definition
+    if (slope.lofting) ++*lofting;
+    s[f] = rad_to_deg(slope.slope);
   }
   return s;
 }
