@@ -27,6 +27,7 @@
 #include <map>
 #include <string>
 
+#include "bench/bench_args.hpp"
 #include "components/dem/bed_builder.hpp"
 #include "components/dem/dem_system.hpp"
 #include "framework/angles.hpp"
@@ -37,40 +38,20 @@ using namespace tidesurf::dem;
 
 namespace {
 
-std::map<std::string, std::string> parse_args(int argc, char** argv) {
-  std::map<std::string, std::string> a = {
-      {"contact", "seed_table"}, {"box", "4"},   {"count", "1785"}, {"seed", "1"},
-      {"g", "1e-4"},             {"floor", "flat"}, {"rate", "10"},  {"max", "50"},
-      {"threshold", "0.5"},      {"out", ""},    {"cache", "out/failure_angle_beds"},
-      {"prep", "poured"},        {"pile", "11000"}, {"start", "0"}, {"fast", "60"}};
-  for (int i = 1; i < argc; ++i) {
-    const std::string s = argv[i];
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || !a.count(s.substr(0, eq))) {
-      std::fprintf(stderr, "failure_angle: bad argument '%s' (KEY=VALUE; keys:", argv[i]);
-      for (const auto& [k, v] : a) std::fprintf(stderr, " %s", k.c_str());
-      std::fprintf(stderr, ")\n");
-      std::exit(2);
-    }
-    a[s.substr(0, eq)] = s.substr(eq + 1);
-  }
-  return a;
-}
+const char* const kTool = "failure_angle";
 
-double number(const std::map<std::string, std::string>& a, const std::string& key) {
-  char* end = nullptr;
-  const double v = std::strtod(a.at(key).c_str(), &end);
-  if (end == a.at(key).c_str() || *end != '\0' || !std::isfinite(v)) {
-    std::fprintf(stderr, "failure_angle: %s=%s is not a number\n", key.c_str(), a.at(key).c_str());
-    std::exit(2);
-  }
-  return v;
-}
+// KEY=VALUE arguments and their defaults.
+const bench::Args kDefaults = {
+    {"contact", "seed_table"}, {"box", "4"}, {"count", "1785"}, {"seed", "1"}, {"g", "1e-4"}, {"floor", "flat"},
+    {"rate", "10"}, {"max", "50"}, {"threshold", "0.5"}, {"out", ""}, {"cache", "out/failure_angle_beds"},
+    {"prep", "poured"}, {"pile", "11000"}, {"start", "0"}, {"fast", "60"}};
+
+double number(const bench::Args& a, const std::string& key) { return bench::number(kTool, a, key); }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto a = parse_args(argc, argv);
+  const auto a = bench::parse_args(kTool, argc, argv, kDefaults);
   DemParams p;
   p.Lx = p.Ly = number(a, "box");
   if (a.at("contact") == "seed_table") {
@@ -190,18 +171,16 @@ int main(int argc, char** argv) {
               "%.0f s wall (bed %.0f s)\n",
               threshold, crossed[0], crossed[1], crossed[2], wall, build_s);
   if (!a.at("out").empty()) {
-    const bool fresh = !std::filesystem::exists(a.at("out"));
-    std::ofstream o(a.at("out"), std::ios::app);
-    if (fresh)
-      o << "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,"
-           "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg\n";
     char row[512];
     std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d,%s,%.3g\n",
                   a.at("contact").c_str(), p.Lx, s.size(), a.at("floor").c_str(),
                   static_cast<unsigned long long>(seed), g, number(a, "rate"), bed.depth,
                   bed.porosity, bed.coordination, s.k_n(), s.dt(), crossed[0], crossed[1],
                   crossed[2], wall, stopped.empty() ? 0 : 1, a.at("prep").c_str(), number(a, "start"));
-    o << row;
+    bench::append_csv_row(a.at("out"),
+                          "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,"
+                          "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg\n",
+                          row);
   }
   return 0;
 }

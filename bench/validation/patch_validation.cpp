@@ -25,6 +25,7 @@
 #include <map>
 #include <string>
 
+#include "bench/bench_args.hpp"
 #include "components/dem/patch_protocol.hpp"
 #include "components/resurfacing/resurfaced_area.hpp"
 #include "framework/angles.hpp"
@@ -37,40 +38,19 @@ namespace {
 constexpr double kDeg = deg_to_rad(1.0);  // radians per degree
 constexpr double kWindow = 6 * 3600.0, kSigma = 1800.0;
 
-std::map<std::string, std::string> parse_args(int argc, char** argv) {
-  std::map<std::string, std::string> a = {
-      {"variant", "full"}, {"contact", "seed_table"}, {"prep", "poured"}, {"box", "8"},
-      {"count", "7141"},   {"seed", "1"},             {"slope", "38"},    {"rise", "1.5"},
-      {"g", "2.5e-5"},     {"out", ""},               {"cache", "out/validation/beds"},
-      {"work", "out/validation/work"}};
-  for (int i = 1; i < argc; ++i) {
-    const std::string s = argv[i];
-    const auto eq = s.find('=');
-    if (eq == std::string::npos || !a.count(s.substr(0, eq))) {
-      std::fprintf(stderr, "patch_validation: bad argument '%s' (KEY=VALUE; keys:", argv[i]);
-      for (const auto& kv : a) std::fprintf(stderr, " %s", kv.first.c_str());
-      std::fprintf(stderr, ")\n");
-      std::exit(2);
-    }
-    a[s.substr(0, eq)] = s.substr(eq + 1);
-  }
-  return a;
-}
+const char* const kTool = "patch_validation";
 
-double number(const std::map<std::string, std::string>& a, const std::string& key) {
-  char* end = nullptr;
-  const double v = std::strtod(a.at(key).c_str(), &end);
-  if (end == a.at(key).c_str() || *end != '\0' || !std::isfinite(v)) {
-    std::fprintf(stderr, "patch_validation: %s=%s is not a number\n", key.c_str(), a.at(key).c_str());
-    std::exit(2);
-  }
-  return v;
-}
+const bench::Args kDefaults = {  // KEY=VALUE arguments and their defaults
+    {"variant", "full"}, {"contact", "seed_table"}, {"prep", "poured"}, {"box", "8"}, {"count", "7141"},
+    {"seed", "1"}, {"slope", "38"}, {"rise", "1.5"}, {"g", "2.5e-5"}, {"out", ""},
+    {"cache", "out/validation/beds"}, {"work", "out/validation/work"}};
+
+double number(const bench::Args& a, const std::string& key) { return bench::number(kTool, a, key); }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  const auto a = parse_args(argc, argv);
+  const auto a = bench::parse_args(kTool, argc, argv, kDefaults);
   const std::string variant = a.at("variant");
   const double slope = number(a, "slope"), rise = number(a, "rise"), g = number(a, "g");
   PatchProtocol P;
@@ -146,18 +126,16 @@ int main(int argc, char** argv) {
               static_cast<long long>(run.slept_grain_steps),
               static_cast<double>(run.steps) * static_cast<double>(run.radius.size()));
   if (!a.at("out").empty()) {
-    const bool fresh = !std::filesystem::exists(a.at("out"));
-    std::ofstream o(a.at("out"), std::ios::app);
-    if (fresh)
-      o << "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,peak_moving,"
-           "skipped_s,steps,wall_s,porosity,depth_m\n";
     char row[512];
     std::snprintf(row, sizeof row, "%s,%s,%s,%g,%zu,%llu,%g,%g,%g,%ld,%zu,%.4f,%ld,%.0f,%lld,%.0f,%.4f,%.4f\n",
                   variant.c_str(), a.at("contact").c_str(), a.at("prep").c_str(), P.params.Lx, run.radius.size(),
                   static_cast<unsigned long long>(P.seed), slope, rise, g, moved_all, area.n_counted, area.percent,
                   peak_moving, run.skipped_time, static_cast<long long>(run.steps_this_run), wall, run.bed.porosity,
                   run.bed.depth);
-    o << row;
+    bench::append_csv_row(a.at("out"),
+                          "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,"
+                          "peak_moving,skipped_s,steps,wall_s,porosity,depth_m\n",
+                          row);
   }
   return 0;
 }

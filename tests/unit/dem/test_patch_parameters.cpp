@@ -24,12 +24,9 @@ dem::PatchProtocol protocol_of(const std::string& yaml) { return patch_protocol_
 
 // The InputError a scenario gets for `yaml`; "" when it is accepted.
 std::string refusal(const std::string& yaml) {
-  try {
-    protocol_of(yaml);
-  } catch (const InputError& e) {
-    return e.what();
-  }
-  return "";
+  std::string what;
+  try { protocol_of(yaml); } catch (const InputError& e) { what = e.what(); }
+  return what;
 }
 }  // namespace
 
@@ -67,42 +64,32 @@ TEST(PatchParameters, DeclaredDefaultsAreTheStructDefaults) {
   const dem::PatchProtocol D;
   const PatchUnitSpec u;
   using Num = std::pair<double, double>;  // (from the declaration, from the struct)
-  const std::map<std::string, std::function<Num()>> rows = {
-      {"particles", [&] { return Num(double(P.bed.count), double(b.count)); }},
-      {"box", [&] { return Num(P.params.Lx, d.Lx); }},
-      {"pile_grains", [&] { return Num(double(P.bed.pile.count), double(b.pile.count)); }},
-      {"r_min", [&] { return Num(P.bed.r_min, b.r_min); }},
-      {"r_max", [&] { return Num(P.bed.r_max, b.r_max); }},
-      {"size_slope", [&] { return Num(P.bed.size_slope, b.size_slope); }},
-      {"bulk_density", [&] { return Num(P.bed.bulk_density, b.bulk_density); }},
-      {"seed", [&] { return Num(double(P.seed), double(D.seed)); }},
-      {"eps_n", [&] { return Num(P.params.eps_n, d.eps_n); }},
-      {"eps_t", [&] { return Num(P.params.eps_t, d.eps_t); }},
-      {"mu_s", [&] { return Num(P.params.mu_s, d.mu_s); }},
-      {"mu_r", [&] { return Num(P.params.mu_r, d.mu_r); }},
-      {"mu_t", [&] { return Num(P.params.mu_t, d.mu_t); }},
-      {"beta", [&] { return Num(P.params.beta, d.beta); }},
-      {"seed_damping_min", [&] { return Num(P.params.seed_damping_min, d.seed_damping_min); }},
-      {"expected_speed", [&] { return Num(P.params.expected_speed, d.expected_speed); }},
-      {"max_overlap", [&] { return Num(P.params.max_overlap_fraction, d.max_overlap_fraction); }},
-      {"k_n", [&] { return Num(P.params.k_n, d.k_n); }},
-      {"steps_per_collision", [&] { return Num(P.params.steps_per_collision, d.steps_per_collision); }},
-      {"dt", [&] { return Num(P.params.dt, d.dt); }},
-      {"tilt_time", [&] { return Num(P.tilt_time, D.tilt_time); }},
-      {"settle_time", [&] { return Num(P.settle_time, D.settle_time); }},
-      {"threshold", [&] { return Num(P.threshold, D.threshold); }},
-      {"top_layer", [&] { return Num(p.real("top_layer"), u.top_layer_factor); }},
-      {"record_interval", [&] { return Num(P.record_interval, D.record_interval); }},
-      {"snapshot_interval", [&] { return Num(p.real("snapshot_interval"), u.snapshot_interval); }},
-      {"checkpoint_minutes", [&] { return Num(P.checkpoint_minutes, D.checkpoint_minutes); }},
-      {"tilt_reuse", [&] { return Num(P.tilt_reuse_deg, D.tilt_reuse_deg); }},
-      {"quiescent_skip", [&] { return Num(P.quiescent.wake_change, D.quiescent.wake_change); }},
-      {"quiescent_all_stages", [&] { return Num(P.quiescent_all_stages, D.quiescent_all_stages); }},
-      {"rest_speed", [&] { return Num(P.quiescent.rest_speed, D.quiescent.rest_speed); }},
-      {"rest_acceleration", [&] { return Num(P.quiescent.rest_acceleration, D.quiescent.rest_acceleration); }},
-      {"skip_displacement", [&] { return Num(P.quiescent.skip_displacement, D.quiescent.skip_displacement); }},
-      {"freeze_depth", [&] { return Num(P.freeze_depth, D.freeze_depth); }},
-      {"threads", [&] { return Num(P.threads, D.threads); }},
+  const std::map<std::string, Num> rows = {
+      // the engine (DemParams)
+      {"box", {P.params.Lx, d.Lx}}, {"eps_n", {P.params.eps_n, d.eps_n}}, {"eps_t", {P.params.eps_t, d.eps_t}},
+      {"mu_s", {P.params.mu_s, d.mu_s}}, {"mu_r", {P.params.mu_r, d.mu_r}}, {"mu_t", {P.params.mu_t, d.mu_t}},
+      {"beta", {P.params.beta, d.beta}}, {"seed_damping_min", {P.params.seed_damping_min, d.seed_damping_min}},
+      {"expected_speed", {P.params.expected_speed, d.expected_speed}}, {"k_n", {P.params.k_n, d.k_n}},
+      {"max_overlap", {P.params.max_overlap_fraction, d.max_overlap_fraction}}, {"dt", {P.params.dt, d.dt}},
+      {"steps_per_collision", {P.params.steps_per_collision, d.steps_per_collision}},
+      // the bed (BedSpec) and its seed
+      {"particles", {double(P.bed.count), double(b.count)}}, {"r_min", {P.bed.r_min, b.r_min}},
+      {"pile_grains", {double(P.bed.pile.count), double(b.pile.count)}}, {"r_max", {P.bed.r_max, b.r_max}},
+      {"size_slope", {P.bed.size_slope, b.size_slope}}, {"bulk_density", {P.bed.bulk_density, b.bulk_density}},
+      {"seed", {double(P.seed), double(D.seed)}},
+      // the protocol (PatchProtocol) and its shortcuts (QuiescentSkip)
+      {"tilt_time", {P.tilt_time, D.tilt_time}}, {"settle_time", {P.settle_time, D.settle_time}},
+      {"threshold", {P.threshold, D.threshold}}, {"record_interval", {P.record_interval, D.record_interval}},
+      {"checkpoint_minutes", {P.checkpoint_minutes, D.checkpoint_minutes}}, {"threads", {P.threads, D.threads}},
+      {"tilt_reuse", {P.tilt_reuse_deg, D.tilt_reuse_deg}}, {"freeze_depth", {P.freeze_depth, D.freeze_depth}},
+      {"quiescent_skip", {P.quiescent.wake_change, D.quiescent.wake_change}},
+      {"quiescent_all_stages", {P.quiescent_all_stages, D.quiescent_all_stages}},
+      {"rest_speed", {P.quiescent.rest_speed, D.quiescent.rest_speed}},
+      {"rest_acceleration", {P.quiescent.rest_acceleration, D.quiescent.rest_acceleration}},
+      {"skip_displacement", {P.quiescent.skip_displacement, D.quiescent.skip_displacement}},
+      // the unit (PatchUnitSpec)
+      {"top_layer", {p.real("top_layer"), u.top_layer_factor}},
+      {"snapshot_interval", {p.real("snapshot_interval"), u.snapshot_interval}},
   };
   for (const ParamSpec& spec : set.specs()) {
     if (spec.key == "preparation") {
@@ -116,7 +103,7 @@ TEST(PatchParameters, DeclaredDefaultsAreTheStructDefaults) {
     } else {
       const auto row = rows.find(spec.key);
       ASSERT_NE(row, rows.end()) << "declared key '" << spec.key << "' has no struct default in this test";
-      const auto [declared, engine] = row->second();
+      const auto [declared, engine] = row->second;
       // Written in the declared unit with 15 digits and converted back: equal to rounding.
       EXPECT_DOUBLE_EQ(declared, engine) << spec.key << " (declared " << spec.default_text << ")";
     }
