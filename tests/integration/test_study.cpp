@@ -100,11 +100,6 @@ TEST(Study, ThreeOrientationsShareOneTableThatASecondScenarioReusesAndOtherDemPa
   EXPECT_EQ(table.at("dem_parameters").at("particles").get<std::string>(), "50");
   EXPECT_THAT(table.at("engine").get<std::string>(), HasSubstr("git"));
   EXPECT_THAT(read(dir + "/out/response/bins.csv"), HasSubstr("count,mean_pct,std_pct,se_pct"));
-  // The sweep's table uses summary.json's name for the global fraction (one name, issue 17).
-  const std::string cases_csv = read(dir + "/out/cases.csv");
-  EXPECT_THAT(cases_csv, HasSubstr("study.global_expected_resurfacing_pct,study.global_expected_resurfacing_pct_95_lo,"
-                                   "study.global_expected_resurfacing_pct_95_hi"));
-  EXPECT_THAT(cases_csv, Not(HasSubstr("global_pct")));
 
   // The three orientations name the same table and carry the maps with their errors.
   std::vector<std::vector<double>> pct;
@@ -168,6 +163,12 @@ TEST(Study, ThreadedAndMpiRunsAgreeAndALostUnitIsRecomputedAlone) {
   const std::string bins = read(dir + "/threads/response/bins.csv");
   const std::string patches = without_wall_time(dir + "/threads/response/patches.csv");
   ASSERT_GT(moved_in(dir + "/threads/response/patches.csv"), 0) << "the patches compared below moved nothing";
+  // The run's values use summary.json's name for the global fraction (one name, issue 17).
+  const std::string values = read(dir + "/threads/values.csv");
+  EXPECT_THAT(values, HasSubstr("\nstudy.global_expected_resurfacing_pct,"));
+  EXPECT_THAT(values, HasSubstr("\nstudy.global_expected_resurfacing_pct_95_lo,"));
+  EXPECT_THAT(values, HasSubstr("\nstudy.global_expected_resurfacing_pct_95_hi,"));
+  EXPECT_THAT(values, Not(HasSubstr("global_pct")));
 
   // Lose the table and one finished unit (as a kill mid-study would): the rerun computes that one.
   std::string victim;
