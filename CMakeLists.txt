@@ -57,10 +57,23 @@ if(NOT _git_rc EQUAL 0)
   set(TIDESURF_GIT_REVISION "unknown")
 endif()
 
+include(GNUInstallDirs)
+
+# The framework's and the components' objects go into the tidesurf binary and, the same objects,
+# into libtidesurf.so (the Python module, downstream projects: cmake/install.cmake), so they are
+# position-independent. -fno-semantic-interposition keeps -fPIC from blocking the inlining of
+# functions defined in the same file (what -fPIE, Debian's default, allows): the code of the
+# binary is then the same as before but for how globals are addressed, which the linker relaxes.
+function(tidesurf_library_code target)
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(${target} PRIVATE -fno-semantic-interposition)
+endfunction()
+
 # ---- framework: the engine (units, parameters, registry, bus, graph, runner) ----
 file(GLOB TIDESURF_FRAMEWORK_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/framework/*.cpp)
 add_library(tidesurf_framework STATIC ${TIDESURF_FRAMEWORK_SOURCES})
 target_include_directories(tidesurf_framework PUBLIC ${CMAKE_SOURCE_DIR})
+tidesurf_library_code(tidesurf_framework)
 # Only the runner (manifest, version string) sees the revision, so a new commit recompiles one file.
 set_source_files_properties(${CMAKE_SOURCE_DIR}/framework/runner.cpp PROPERTIES COMPILE_DEFINITIONS
   "TIDESURF_VERSION=\"${PROJECT_VERSION}\";TIDESURF_GIT_REVISION=\"${TIDESURF_GIT_REVISION}\"")
@@ -79,6 +92,7 @@ foreach(family IN LISTS TIDESURF_FAMILIES)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/components/${family}/*.cpp)
   if(_src)
     add_library(tidesurf_${family} OBJECT ${_src})
+    tidesurf_library_code(tidesurf_${family})
     target_link_libraries(tidesurf_${family} PUBLIC tidesurf_framework SUNDIALS::cvode
                           ${VTK_LIBRARIES} ZLIB::ZLIB PRIVATE tidesurf_warnings)
     # CGAL only where it is used (no CGAL header is included elsewhere): CGAL::CGAL adds
@@ -94,15 +108,26 @@ endforeach()
 # Object files of OBJECT libraries reach only targets that link them directly (not through an
 # INTERFACE library), so executables link ${TIDESURF_COMPONENT_LIBS} themselves.
 
-# ---- the command line ----
+# ---- the command line: its commands are a library (tidesurf::cli), so that a downstream
+# project builds its own `tidesurf` with its own components (examples/downstream) ----
 file(GLOB TIDESURF_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/apps/*.cpp)
-add_executable(tidesurf ${TIDESURF_APP_SOURCES})
-target_link_libraries(tidesurf PRIVATE ${TIDESURF_COMPONENT_LIBS} tidesurf_framework tidesurf_warnings)
+list(REMOVE_ITEM TIDESURF_APP_SOURCES ${CMAKE_SOURCE_DIR}/apps/main.cpp)
+add_library(tidesurf_cli_code OBJECT ${TIDESURF_APP_SOURCES})
+tidesurf_library_code(tidesurf_cli_code)
+target_link_libraries(tidesurf_cli_code PUBLIC tidesurf_framework PRIVATE tidesurf_warnings)
 if(MPI_CXX_FOUND)
-  target_link_libraries(tidesurf PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(tidesurf PRIVATE TIDESURF_HAVE_MPI=1)
+  target_link_libraries(tidesurf_cli_code PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(tidesurf_cli_code PRIVATE TIDESURF_HAVE_MPI=1)
 endif()
+add_executable(tidesurf ${CMAKE_SOURCE_DIR}/apps/main.cpp)
+target_link_libraries(tidesurf PRIVATE tidesurf_cli_code ${TIDESURF_COMPONENT_LIBS} tidesurf_framework tidesurf_warnings)
 vtk_module_autoinit(TARGETS tidesurf MODULES ${VTK_LIBRARIES})
+
+# libtidesurf.so, libtidesurf_cli.so, the Python module and `cmake --install` (find_package).
+include(cmake/install.cmake)
+if(EXISTS ${CMAKE_SOURCE_DIR}/python/CMakeLists.txt)
+  add_subdirectory(python)
+endif()
 
 add_subdirectory(examples)
 

@@ -57,38 +57,46 @@ std::vector<Vec3> read_points(const std::string& path) {
 
 }  // namespace
 
+FieldAtPoints field_at_points(const std::string& scenario_path, LoadOptions load, const std::vector<Vec3>& points,
+                              const std::string& frame) {
+  if (frame != "body" && frame != "input")
+    throw InputError(at_line("command line", 0), "--frame must be 'body' or 'input', got '" + frame + "'");
+  load.out_dir.clear();
+  load.quiet = true;
+  // Find the gravity component, then build only it and what it needs.
+  auto probe = Scenario::load(scenario_path, load);
+  std::string gravity;
+  for (const auto& n : probe->nodes)
+    if (n.type.rfind("gravity.", 0) == 0) gravity = n.name;
+  if (gravity.empty()) throw InputError(at_line(scenario_path, 0), "the scenario has no gravity.* component to evaluate");
+  load.build_only = {gravity};
+  load.out_dir = probe->context.out_dir;
+  auto sc = Scenario::load(scenario_path, load);
+  initialize_scenario(*sc);
+  auto field = sc->bus.input<GravityFieldPtr>("body.gravity_field", "field").value();
+  auto body = sc->bus.input<BodyModelPtr>("body.model", "field").value();
+
+  const Mat3& R = body->rotation_input_to_body;
+  std::vector<Vec3> body_points = points;
+  if (frame == "input")
+    for (auto& p : body_points) p = body->input_to_body(p);
+  FieldAtPoints result;
+  result.values = field->evaluate(body_points);
+  if (frame == "input")
+    for (auto& v : result.values) v.acceleration = R.transpose() * v.acceleration;
+  result.model = field->describe();
+  return result;
+}
+
 int command_field(const std::vector<std::string>& argv) {
   Args a = parse_args(argv, {"points", "frame"}, {});
   if (a.positional.size() != 1 || a.option("points").empty())
     throw InputError(at_line("command line", 0),
                      "usage: tidesurf field SCENARIO.yaml --points P.csv [--out F.csv] [--frame body|input]");
   std::string frame = a.option("frame", "body");
-  if (frame != "body" && frame != "input")
-    throw InputError(at_line("command line", 0), "--frame must be 'body' or 'input', got '" + frame + "'");
   std::string out_file = a.load.out_dir;  // --out names the CSV here
-  a.load.out_dir.clear();
-  a.load.quiet = true;
-
-  // Find the gravity component, then build only it and what it needs.
-  auto probe = Scenario::load(a.positional[0], a.load);
-  std::string gravity;
-  for (const auto& n : probe->nodes)
-    if (n.type.rfind("gravity.", 0) == 0) gravity = n.name;
-  if (gravity.empty())
-    throw InputError(at_line(a.positional[0], 0), "the scenario has no gravity.* component to evaluate");
-  a.load.build_only = {gravity};
-  a.load.out_dir = probe->context.out_dir;
-  auto sc = Scenario::load(a.positional[0], a.load);
-  initialize_scenario(*sc);
-  auto field = sc->bus.input<GravityFieldPtr>("body.gravity_field", "field").value();
-  auto body = sc->bus.input<BodyModelPtr>("body.model", "field").value();
-
-  std::vector<Vec3> points = read_points(a.option("points"));
-  const Mat3& R = body->rotation_input_to_body;
-  std::vector<Vec3> body_points = points;
-  if (frame == "input")
-    for (auto& p : body_points) p = body->input_to_body(p);
-  std::vector<FieldValue> values = field->evaluate(body_points);
+  std::vector<Vec3> points = frame == "body" || frame == "input" ? read_points(a.option("points")) : std::vector<Vec3>{};
+  FieldAtPoints field = field_at_points(a.positional[0], a.load, points, frame);
 
   std::ofstream file;
   if (!out_file.empty()) {
@@ -99,13 +107,13 @@ int command_field(const std::vector<std::string>& argv) {
   out << "x_m,y_m,z_m,U_m2ps2,ax_mps2,ay_mps2,az_mps2\n";
   char buf[256];
   for (size_t i = 0; i < points.size(); ++i) {
-    Vec3 acc = frame == "input" ? Vec3(R.transpose() * values[i].acceleration) : values[i].acceleration;
+    const Vec3& acc = field.values[i].acceleration;
     std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", points[i].x(), points[i].y(),
-                  points[i].z(), values[i].potential, acc.x(), acc.y(), acc.z());
+                  points[i].z(), field.values[i].potential, acc.x(), acc.y(), acc.z());
     out << buf;
   }
   if (!out_file.empty())
-    std::cerr << "wrote " << out_file << " (" << points.size() << " points, " << field->describe() << ", " << frame
+    std::cerr << "wrote " << out_file << " (" << points.size() << " points, " << field.model << ", " << frame
               << " frame)\n";
   return kOk;
 }

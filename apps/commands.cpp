@@ -84,34 +84,51 @@ std::string need_scenario(const Args& a, const char* command) {
 }
 }  // namespace
 
+RunOutcome run_file(const std::string& path, LoadOptions load, bool fresh,
+                    const std::function<void(const std::string&)>& log,
+                    const std::function<void(const Scenario&)>& starting) {
+  const bool quiet = load.quiet || rank() > 0;
+  load.quiet = quiet;
+  auto prepare = [quiet, log](Scenario& sc) {
+    attach_ranks(sc.context);
+    sc.context.log = [quiet, log](const std::string& line) {
+      if (!quiet && log) log(line);
+    };
+  };
+  RunOutcome outcome;
+  std::vector<SweepCase> cases = read_sweep(path, load.overrides);
+  if (!cases.empty()) {
+    SweepOptions so;
+    so.fresh = fresh;
+    so.prepare = prepare;
+    run_sweep(path, load, cases, so);
+    outcome.sweep = true;
+    // run_sweep's root: --out, else the scenario's default folder.
+    outcome.out_dir = load.out_dir.empty() ? Scenario::load(path, load)->context.out_dir : load.out_dir;
+    return outcome;
+  }
+  auto scenario = Scenario::load(path, load);
+  prepare(*scenario);
+  if (starting) starting(*scenario);
+  outcome.report = run_scenario(*scenario);
+  outcome.out_dir = scenario->context.out_dir;
+  return outcome;
+}
+
 int command_run(const std::vector<std::string>& argv) {
   Args a = parse_args(argv, {}, {"fresh"});
   std::string path = need_scenario(a, "run");
-  bool quiet = a.load.quiet || rank() > 0;
-  a.load.quiet = quiet;
-  auto prepare = [quiet](Scenario& sc) {
-    attach_ranks(sc.context);
-    sc.context.log = [quiet](const std::string& line) {
-      if (!quiet) std::cerr << line << "\n";
-    };
+  const bool quiet = a.load.quiet || rank() > 0;
+  auto to_stderr = [](const std::string& line) { std::cerr << line << "\n"; };
+  auto announce = [quiet](const Scenario& sc) {
+    if (!quiet) std::cerr << "tidesurf: running " << sc.context.scenario_name << " -> " << sc.context.shared_dir << "\n";
   };
-  std::vector<SweepCase> cases = read_sweep(path, a.load.overrides);
-  if (!cases.empty()) {
-    SweepOptions so;
-    so.fresh = a.flag("fresh");
-    so.prepare = prepare;
-    run_sweep(path, a.load, cases, so);
-    return kOk;
-  }
-  auto scenario = Scenario::load(path, a.load);
-  prepare(*scenario);
-  if (!quiet) std::cerr << "tidesurf: running " << scenario->context.scenario_name << " -> " << scenario->context.shared_dir << "\n";
-  RunReport report = run_scenario(*scenario);
-  if (quiet) return kOk;
-  for (const auto& line : report.summary) std::cout << line << "\n";
+  RunOutcome outcome = run_file(path, a.load, a.flag("fresh"), to_stderr, announce);
+  if (outcome.sweep || quiet) return kOk;
+  for (const auto& line : outcome.report.summary) std::cout << line << "\n";
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.2f s", report.wall_s);
-  std::cout << "wrote " << scenario->context.out_dir << "/ (manifest.json and outputs) in " << buf << "\n";
+  std::snprintf(buf, sizeof buf, "%.2f s", outcome.report.wall_s);
+  std::cout << "wrote " << outcome.out_dir << "/ (manifest.json and outputs) in " << buf << "\n";
   return kOk;
 }
 
@@ -150,18 +167,18 @@ int command_describe(const std::vector<std::string>& argv) {
     std::cout << describe_all();
     return kOk;
   }
-  for (const auto& type : a.positional) {
-    const ComponentInfo* info = Registry::instance().find(type);
-    if (!info) {
-      std::string hint = closest_match(type, Registry::instance().types());
-      SourceLocation loc;
-      loc.file = "command line";
-      throw InputError(loc, "unknown component type '" + type + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?") +
-                                " known types: " + join(Registry::instance().types()));
-    }
-    std::cout << describe_type(*info);
-  }
+  for (const auto& type : a.positional) std::cout << describe_type(find_type(type));
   return kOk;
+}
+
+const ComponentInfo& find_type(const std::string& type) {
+  const ComponentInfo* info = Registry::instance().find(type);
+  if (info) return *info;
+  std::string hint = closest_match(type, Registry::instance().types());
+  SourceLocation loc;
+  loc.file = "command line";
+  throw InputError(loc, "unknown component type '" + type + "'" + (hint.empty() ? "" : "; did you mean '" + hint + "'?") +
+                            " known types: " + join(Registry::instance().types()));
 }
 
 int command_reference(const std::vector<std::string>& argv) {

@@ -1,5 +1,7 @@
 #include "components/output/plot_script.hpp"
 
+#include <dlfcn.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -39,6 +41,19 @@ std::string find_plot_python(const std::string& preferred) {
 std::string plots_dir() {
   if (const char* dir = std::getenv("TIDESURF_PLOTS_DIR")) return dir;
   namespace fs = std::filesystem;
+  // An installed tree (cmake --install): PREFIX/bin/tidesurf or PREFIX/lib/libtidesurf.so, the
+  // scripts in PREFIX/share/tidesurf/scripts/plots. dladdr names the file this code was loaded
+  // from (the library, or the program: then /proc/self/exe gives its full path).
+  Dl_info info{};
+  std::error_code ec;
+  fs::path here;
+  if (dladdr(reinterpret_cast<void*>(&plots_dir), &info) && info.dli_fname && *info.dli_fname)
+    here = fs::canonical(info.dli_fname, ec);
+  if (here.empty() || ec) here = fs::read_symlink("/proc/self/exe", ec);
+  if (!ec && !here.empty()) {
+    const fs::path installed = here.parent_path().parent_path() / "share" / "tidesurf" / "scripts" / "plots";
+    if (fs::is_directory(installed, ec)) return installed.string();
+  }
   return (fs::path(TIDESURF_SOURCE_ROOT) / "scripts" / "plots").lexically_normal().string();
 }
 

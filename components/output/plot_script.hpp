@@ -12,7 +12,8 @@ namespace tidesurf {
 /// $TIDESURF_PYTHON, python3, /usr/bin/python3: a pyenv python3 on PATH often lacks them).
 std::string find_plot_python(const std::string& preferred = "");
 
-/// scripts/plots of this source tree, or $TIDESURF_PLOTS_DIR.
+/// $TIDESURF_PLOTS_DIR, else PREFIX/share/tidesurf/scripts/plots of an installed tree, else
+/// scripts/plots of this source tree.
 std::string plots_dir();
 
 /// Runs `python script args...`, its output going to `log_file` ("" = discarded). Returns ""

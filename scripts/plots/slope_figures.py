@@ -71,24 +71,16 @@ def draw_view(ax, tri, values, lofting, norm, cmap, view):
     ax.set_title("seen from body %s" % view)
 
 
-def map_figure(run_dir, views):
-    _, c = read_csv(os.path.join(run_dir, "slope_change_map.csv"))
-    tri = np.stack(
-        [np.stack([c["v%d%s_m" % (k, a)] for a in "xyz"], axis=-1) for k in range(3)], axis=1
-    )
-    change = c["max_slope_change_deg"]
-    lofting = c["lofting"] > 0.5
+def change_colours(change):
+    """Diverging colours symmetric about 0 up to the largest |change| (red: slope rises)."""
     lim = np.nanmax(np.abs(change)) if np.any(np.isfinite(change)) else 1.0
     lim = lim if lim > 0 else 1.0
-    norm = TwoSlopeNorm(vmin=-lim, vcenter=0.0, vmax=lim)
-    cmap = plt.get_cmap("RdBu_r")
-    nv = len(views)
-    fig = plt.figure(figsize=(4.2 * nv + 6.5, 4.6))
-    for k, view in enumerate(views):
-        draw_view(fig.add_subplot(1, nv + 2, k + 1), tri, change, lofting, norm, cmap, view)
-    ax = fig.add_subplot(1, nv + 2, (nv + 1, nv + 2), projection="mollweide")
-    lon = np.radians(c["lon_deg"])
-    lat = np.radians(c["lat_deg"])
+    return TwoSlopeNorm(vmin=-lim, vcenter=0.0, vmax=lim), plt.get_cmap("RdBu_r")
+
+
+def lonlat_panel(fig, ax, lon, lat, change, lofting, norm, cmap):
+    """The equal-area map of the facet centroids (lon, lat in rad), its colour bar for every
+    axis of the figure, and the figure's title with the range of the change."""
     sc = ax.scatter(lon, lat, c=np.nan_to_num(change), s=6, cmap=cmap, norm=norm, linewidths=0)
     if lofting.any():
         ax.scatter(lon[lofting], lat[lofting], s=6, c="0.6", linewidths=0)
@@ -101,6 +93,22 @@ def map_figure(run_dir, views):
         "Maximum slope change: range %.3f .. %.3f deg, %.1f %% of facets beyond 0.5 deg%s"
         % (np.nanmin(change), np.nanmax(change), big, ", %d lofting (grey)" % lofting.sum() if lofting.any() else "")
     )
+
+
+def map_figure(run_dir, views):
+    _, c = read_csv(os.path.join(run_dir, "slope_change_map.csv"))
+    tri = np.stack(
+        [np.stack([c["v%d%s_m" % (k, a)] for a in "xyz"], axis=-1) for k in range(3)], axis=1
+    )
+    change = c["max_slope_change_deg"]
+    lofting = c["lofting"] > 0.5
+    norm, cmap = change_colours(change)
+    nv = len(views)
+    fig = plt.figure(figsize=(4.2 * nv + 6.5, 4.6))
+    for k, view in enumerate(views):
+        draw_view(fig.add_subplot(1, nv + 2, k + 1), tri, change, lofting, norm, cmap, view)
+    ax = fig.add_subplot(1, nv + 2, (nv + 1, nv + 2), projection="mollweide")
+    lonlat_panel(fig, ax, np.radians(c["lon_deg"]), np.radians(c["lat_deg"]), change, lofting, norm, cmap)
     out = os.path.join(run_dir, "max_slope_change_map.png")
     fig.savefig(out, dpi=130)
     plt.close(fig)
