@@ -6,10 +6,12 @@
 #     scenarios, data, plot scripts; the installed binary runs an installed scenario;
 #   - the downstream binary knows the new type (describe) and every built-in one;
 #   - its run: facets.csv's potential is the homogeneous sphere's inside it, GM (3R^2 - r^2)/(2R^3),
-#     at every facet centroid, and its field outside is U = GM / r, |a| = GM / r^2, both to 1e-12,
+#     at every facet centroid to 1e-8 (facets.csv prints 9 digits), and its field outside
+#     (`field`, 17 digits) is U = GM / r, |a| = GM / r^2 to 1e-12,
 #     with GM = G rho V of the icosahedron (V = 5/12 (3 + sqrt 5) e^3, e its edge) and R the
 #     volume-equivalent radius (the component's default);
-#   - the installed Python package imports from the prefix (when it was built).
+#   - the installed Python package imports from the prefix and finds the installed plot
+#     scripts (when it was built).
 # usage: install_package.sh SOURCE_DIR BUILD_DIR WORK_DIR [COMPILER_LAUNCHER]
 set -euo pipefail
 src=$1 build=$2 work=$3 launcher=${4:-}
@@ -82,7 +84,7 @@ for f in facets:
     U = float(f["potential_m2ps2"])
     worst = max(worst, abs(U / (GM * (3 * R * R - r * r) / (2 * R**3)) - 1))
 print(f"{len(facets)} facets: U = GM (3R^2 - r^2)/(2R^3) at the centroids within {worst:.1e} (R = {R:.3f} m)")
-assert len(facets) == 20 and worst < 1e-12, worst
+assert len(facets) == 20 and worst < 1e-8, worst  # facets.csv prints 9 significant digits
 worst = 0.0
 for p in rows(f"{work}/field.csv"):
     x = [float(p[k]) for k in ("x_m", "y_m", "z_m")]
@@ -99,6 +101,8 @@ if [[ -n $pydir ]]; then
   PYTHONPATH=$(dirname "$pydir") "${TIDESURF_TEST_PYTHON:-python3}" -c "
 import tidesurf, sys
 assert tidesurf.__file__.startswith(sys.argv[1]), tidesurf.__file__
+# the figure scripts of the installed tree, found beside the installed libtidesurf.so
+assert tidesurf.plots_dir() == sys.argv[1] + '/share/tidesurf/scripts/plots', tidesurf.plots_dir()
 print('import tidesurf from', tidesurf.__file__, '-', tidesurf.version(), '-', len(tidesurf.describe()), 'types')
 " "$prefix" || fail "import the installed tidesurf"
 else

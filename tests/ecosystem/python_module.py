@@ -5,7 +5,8 @@
 
 - run: scenarios/apophis_2029_trajectory.yaml from Python; the perigee distance (the minimum of
   distance_m) is JPL's q = 38,011.5 km within its printed precision 0.05 km
-  (docs/ephemeris.md), at t = 0; the trajectory.csv written is byte for byte the binary's.
+  (docs/ephemeris.md), at t = 0; the trajectory.csv written is byte for byte the binary's;
+  set= overrides reach the run, and a sweep over perigee_radius gives one Result per case.
 - describe: every declaration of ephemeris.hyperbola is what `tidesurf describe` prints
   (key, unit, default, range, text); an unknown type raises InputError with the CLI's message.
 - field: at points around Apophis, the same numbers as `tidesurf field` (both print or
@@ -66,6 +67,13 @@ with open(os.path.join(work, "py_traj", "trajectory.csv"), "rb") as a, \
 # set= reaches the scenario: a wider perigee
 r2 = tidesurf.run(traj, out=os.path.join(work, "py_traj_far"), set={"components.earth.perigee_radius": "40000 km"})
 check(abs(r2.trajectory["distance_m"].min() - 40000e3) < 1e-3, "set={perigee_radius: 40000 km} is applied")
+# a sweep: r.cases, one Result per case folder, in cases.csv's order
+sw = tidesurf.run(traj, out=os.path.join(work, "py_sweep"),
+                  set={"sweep.key": "components.earth.perigee_radius", "sweep.values": "[38011.5 km, 40000 km]"})
+mins = [c.trajectory["distance_m"].min() for c in sw.cases.values()]
+print("sweep:", list(sw.cases), [f"{m / 1e3:.4f} km" for m in mins])
+check(sw.sweep and len(mins) == 2 and abs(mins[0] - 38011.5e3) < 1e-3 and abs(mins[1] - 40000e3) < 1e-3,
+      "a sweep's cases, each with its perigee")
 
 # ---- describe ----
 decl = tidesurf.describe("ephemeris.hyperbola")
