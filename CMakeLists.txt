@@ -62,8 +62,10 @@ include(GNUInstallDirs)
 # The framework's and the components' objects go into the tidesurf binary and, the same objects,
 # into libtidesurf.so (the Python module, downstream projects: cmake/install.cmake), so they are
 # position-independent. -fno-semantic-interposition keeps -fPIC from blocking the inlining of
-# functions defined in the same file (what -fPIE, Debian's default, allows): the code of the
-# binary is then the same as before but for how globals are addressed, which the linker relaxes.
+# functions defined in the same file (what -fPIE, Debian's default, allows). Compared with the
+# -fPIE binary (20-12, objdump): the DEM force loop, its step and the polyhedron kernel are the
+# same instructions; 270 of 326 DEM and gravity functions are the same size, the others set-up
+# and I/O code a few bytes longer (globals addressed through the GOT).
 function(tidesurf_library_code target)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_options(${target} PRIVATE -fno-semantic-interposition)
