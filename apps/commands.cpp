@@ -126,6 +126,12 @@ int command_run(const std::vector<std::string>& argv) {
   RunOutcome outcome = run_file(path, a.load, a.flag("fresh"), to_stderr, announce);
   if (outcome.sweep || quiet) return kOk;
   for (const auto& line : outcome.report.summary) std::cout << line << "\n";
+  // Repeated at the end, where a user looks: the lines that arose mid-run scroll away.
+  if (!outcome.report.warnings.empty()) {
+    std::cerr << outcome.report.warnings.size() << " warning" << (outcome.report.warnings.size() == 1 ? "" : "s")
+              << " (also in manifest.json \"warnings\"):\n";
+    for (const auto& w : outcome.report.warnings) std::cerr << "  warning: " << w << "\n";
+  }
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.2f s", outcome.report.wall_s);
   std::cout << "wrote " << outcome.out_dir << "/ (manifest.json and outputs) in " << buf << "\n";

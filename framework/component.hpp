@@ -88,6 +88,10 @@ class Component {
   /// per case in DIR/cases.csv, prefixed with the component's name.
   virtual std::vector<std::pair<std::string, double>> summary_values() const { return {}; }
 
+  /// Warnings of this run (physical sanity: inside the Roche limit, lofting facets, a coarse
+  /// step): each was printed when it arose; the runner lists them in DIR/manifest.json.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
   const std::string& name() const { return name_; }
   const std::string& type() const { return type_; }
   const Parameters& params() const { return params_; }
@@ -103,12 +107,19 @@ class Component {
   void log(const std::string& line) const {
     if (ctx_.log) ctx_.log(line);
   }
+  /// A result that runs but may mean little: printed now ("NAME: warning: TEXT") and kept for
+  /// the manifest's "warnings" list and the end of the run.
+  void warn(const std::string& text) const {
+    warnings_.push_back(name_ + ": " + text);
+    log(name_ + ": warning: " + text);
+  }
   Parameters params_;
   const RunContext& ctx_;
 
  private:
   std::string name_;
   std::string type_;
+  mutable std::vector<std::string> warnings_;  // warn() is called from const helpers too
   std::vector<std::pair<std::string, std::string>> remap_;
 };
 

@@ -53,6 +53,11 @@ void write_manifest(const Scenario& sc, const RunReport& report, const std::stri
   m["finished_utc"] = utc_now();
   m["wall_time_s"] = report.wall_s;
   m["inputs_hash"] = sc.inputs_hash;
+  // Physical-sanity warnings (issue 18): the run went through, but these say where its
+  // numbers may mean little. Always present, so "no warnings" is stated, not implied.
+  Json& warnings = m["warnings"] = Json::array();
+  for (size_t i : sc.order)
+    for (const auto& w : sc.nodes[i].component->warnings()) warnings.push_back(w);
   m["ranks"] = sc.context.ranks;
   Json& time = m["time"];
   time["epoch"] = format_epoch_tdb(sc.context.epoch_tdb);
@@ -156,6 +161,8 @@ RunReport run_scenario(Scenario& sc) {
       for (auto& line : sc.nodes[i].component->summary()) report.summary.push_back(line);
       for (auto& [k, v] : sc.nodes[i].component->summary_values()) report.values.emplace_back(sc.nodes[i].name + "." + k, v);
     }
+    for (size_t i : sc.order)
+      for (const auto& w : sc.nodes[i].component->warnings()) report.warnings.push_back(w);
     report.wall_s = seconds_since(t0);
     write_values(ctx.out_dir + "/values.csv", report.values);
     write_manifest(sc, report, started, "ok", "");

@@ -20,6 +20,7 @@ struct RunReport {
   std::vector<ComponentTiming> timings;
   std::vector<std::string> summary;  ///< lines from the components, for the terminal
   std::vector<std::pair<std::string, double>> values;  ///< component.key -> number (DIR/values.csv)
+  std::vector<std::string> warnings;  ///< "component: text", also in DIR/manifest.json "warnings"
 };
 
 /// DIR/values.csv: "key,value" rows of a run's summary values.

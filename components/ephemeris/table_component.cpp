@@ -1,5 +1,8 @@
 #include "components/ephemeris/table_component.hpp"
 
+#include <cstdio>
+#include <limits>
+
 #include "components/ephemeris/ephemeris_ports.hpp"
 #include "framework/registry.hpp"
 #include "framework/units.hpp"
@@ -24,6 +27,9 @@ ComponentInfo TableEphemeris::info() {
            "Units of a Horizons file without an 'Output units' line.");
   p.boolean("negate", "false", "The table holds the asteroid relative to Earth: negate it.");
   declare_earth_gm(p);
+  p.real("planet_radius", "km", "6378.137 km",
+         "Radius of the planet (Earth's equatorial radius, WGS-84); a table row inside it is refused.")
+      .above(0);
   i.outputs = ephemeris_outputs();
   return i;
 }
@@ -65,12 +71,27 @@ void TableEphemeris::initialize(double) {
   } catch (const EphemerisError& e) {
     params_.fail("file", e.what());
   }
+  // Physical sanity: a row inside the planet is a collision (or a table in the wrong units),
+  // not a flyby.
+  const double planet = params_.real("planet_radius");
+  double d_min = std::numeric_limits<double>::infinity(), t_min = 0;
+  for (double t : table_->times()) {
+    const double d = table_->state(t).r.norm();
+    if (!(d >= d_min)) d_min = d, t_min = t;  // NaN rows are refused by the reader
+  }
+  if (!(d_min > planet)) {
+    char buf[240];
+    std::snprintf(buf, sizeof buf, "the closest row, at t = %.6g h, puts Earth %.6g km from the asteroid, inside the "
+                  "planet (planet_radius %.6g km): the body would hit it; check the table's units or its centre and "
+                  "target", t_min / 3600, d_min / 1e3, planet / 1e3);
+    params_.fail("file", buf);
+  }
   // The table has produced exactly its span: reads outside it are errors (exit 1), not extrapolation.
   position_->produced(table_->t_begin(), table_->t_end());
   velocity_->produced(table_->t_begin(), table_->t_end());
   distance_->produced(table_->t_begin(), table_->t_end());
   if (table_->t_begin() > ctx_.t_start || table_->t_end() < ctx_.t_stop)
-    log("warning: " + name() + ": the table covers " + format_quantity(table_->t_begin(), "h") + " .. " +
+    warn("the table covers " + format_quantity(table_->t_begin(), "h") + " .. " +
         format_quantity(table_->t_end(), "h") + " but the window is " + format_quantity(ctx_.t_start, "h") + " .. " +
         format_quantity(ctx_.t_stop, "h") + "; the run will stop where the table ends");
 }

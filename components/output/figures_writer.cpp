@@ -162,7 +162,7 @@ void FiguresOutput::finalize() {
   const bool required = params_.boolean("required");
   auto skip = [&](const std::string& why) {
     if (required) throw RunError(name() + ": " + why);
-    log(name() + ": warning: " + why + "; figures skipped (the CSV files are written)");
+    warn(why + "; figures skipped (the CSV files are written)");
     notes_.push_back(name() + ": figures skipped: " + why);
   };
   const std::string script = params_.has("script") ? params_.string("script") : default_script();

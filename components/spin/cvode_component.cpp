@@ -1,6 +1,7 @@
 #include "components/spin/cvode_component.hpp"
 
 #include <algorithm>
+#include <cstdio>
 
 #include "components/spin/cvode_propagator.hpp"
 #include "framework/registry.hpp"
@@ -63,6 +64,13 @@ std::unique_ptr<SpinPropagator> CvodeSpin::make_shooting_propagator(RigidBodyMod
   o.atol = std::min(o.atol, 1e-15);
   o.max_num_steps = std::max(o.max_num_steps, 1000000L);
   return std::make_unique<CvodePropagator>(std::move(model), o);
+}
+
+std::string CvodeSpin::accuracy_hint() const {
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "tighten rtol (now %.3g; docs/spin.md: rtol 1e-10 gives ~1e-10 rad over the window)",
+                params_.real("rtol"));
+  return buf;
 }
 
 TIDESURF_REGISTER(CvodeSpin)

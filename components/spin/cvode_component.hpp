@@ -14,6 +14,7 @@ class CvodeSpin : public SpinComponentBase {
  protected:
   std::unique_ptr<SpinPropagator> make_propagator(RigidBodyModel model) const override;
   std::unique_ptr<SpinPropagator> make_shooting_propagator(RigidBodyModel model) const override;
+  std::string accuracy_hint() const override;
 };
 
 }  // namespace tidesurf

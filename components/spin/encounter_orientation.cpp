@@ -90,7 +90,7 @@ ShootingResult shoot_start_attitude(SpinPropagator& prop, double t_start, double
       for (double h : res.history) m << " " << h;
       m << ". Tighten the integrator tolerance (its noise must be below the shooting "
            "tolerance) or loosen the shooting tolerance.";
-      throw SpinError(m.str());
+      throw ShootingNotConverged(m.str(), res.history);
     }
     Mat3 J;
     for (int j = 0; j < 3; ++j) {

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "components/spin/spin_propagator.hpp"
@@ -43,6 +44,19 @@ struct ShootingOptions {
   double sync_interval = 0.0;
 };
 
+/// The Newton shooting stopped at max_iterations above its tolerance (the integrator's noise is
+/// above it, or the start is too far off). A type of its own so that a caller can react to it
+/// (retry with a tighter integrator) without reading the message.
+class ShootingNotConverged : public SpinError {
+ public:
+  ShootingNotConverged(const std::string& message, std::vector<double> history)
+      : SpinError(message), history_(std::move(history)) {}
+  const std::vector<double>& history() const { return history_; }  ///< residual per iteration, rad
+
+ private:
+  std::vector<double> history_;
+};
+
 struct ShootingResult {
   Quat q_start;                  ///< attitude at t_start meeting the target
   int iterations = 0;            ///< Newton iterations taken (after the initial guess)
@@ -55,8 +69,9 @@ struct ShootingResult {
 /// t_start) equals q_target at t_target. Initial guess: the torque-free relation
 /// q(t) = phi (x) q(t_start) (exact when Earth's torque is negligible); then Newton on the
 /// start attitude's rotation vector (q_start <- exp(dx) (x) q_start), residual
-/// log(q_target^-1 (x) q(t_target)), 3x3 forward-difference Jacobian. Throws SpinError if the
-/// tolerance is not met within max_iterations (message lists the residual history).
+/// log(q_target^-1 (x) q(t_target)), 3x3 forward-difference Jacobian. Throws
+/// ShootingNotConverged if the tolerance is not met within max_iterations (the message lists
+/// the residual history); other SpinErrors are the integrator's.
 /// The propagator is left initialised with the solution and advanced to t_target.
 ShootingResult shoot_start_attitude(SpinPropagator& propagator, double t_start, double t_target,
                                     const Quat& q_target, const Vec3& w_start,

@@ -1,7 +1,10 @@
 #include "components/spin/rk4_component.hpp"
 
+#include <cmath>
+
 #include "components/spin/rk4_propagator.hpp"
 #include "framework/registry.hpp"
+#include "framework/units.hpp"
 
 namespace tidesurf {
 
@@ -31,6 +34,17 @@ std::unique_ptr<SpinPropagator> Rk4Spin::make_propagator(RigidBodyModel model) c
   o.step = params_.real("step");
   o.max_num_steps = params_.integer("max_num_steps");
   return std::make_unique<Rk4Propagator>(std::move(model), o);
+}
+
+std::string Rk4Spin::accuracy_hint() const {
+  return "lower step (now " + format_quantity(params_.real("step"), "s") + ")";
+}
+
+double Rk4Spin::fixed_step() const {
+  // As Rk4Propagator steps: the fewest equal steps not longer than `step` in each sync interval.
+  const double step = params_.real("step"), sync = ctx_.sync;
+  if (!(sync > 0.0)) return step;
+  return sync / std::ceil(sync / step * (1.0 - 1e-12));
 }
 
 TIDESURF_REGISTER(Rk4Spin)

@@ -13,6 +13,8 @@ class Rk4Spin : public SpinComponentBase {
 
  protected:
   std::unique_ptr<SpinPropagator> make_propagator(RigidBodyModel model) const override;
+  std::string accuracy_hint() const override;
+  double fixed_step() const override;
 };
 
 }  // namespace tidesurf

@@ -7,6 +7,7 @@
 
 #include "components/spin/attitude.hpp"
 #include "components/spin/initial_spin.hpp"
+#include "components/spin/step_rule.hpp"
 
 namespace tidesurf {
 
@@ -182,8 +183,8 @@ Quat SpinComponentBase::target_attitude(double t) const {
   // A target "at perigee" away from perigee is legal but probably a mistake: say so.
   const double cos_rv = R.dot(V) / (R.norm() * V.norm());
   if (std::abs(cos_rv) > 1e-3)
-    log(name() + ": warning: orientation.time = " + fmt("%g", t) + " s is not perigee (R.V/|R||V| = " +
-        fmt("%.3g", cos_rv) + "); the target is met there anyway");
+    warn("orientation.time = " + fmt("%g", t) + " s is not perigee (R.V/|R||V| = " + fmt("%.3g", cos_rv) +
+         "); the target is met there anyway");
   try {
     return encounter_target_attitude(orientation_.axis, R, V);
   } catch (const std::invalid_argument& e) {
@@ -193,6 +194,29 @@ Quat SpinComponentBase::target_attitude(double t) const {
 
 void SpinComponentBase::fail(const std::string& when, const std::exception& e) const {
   throw RunError(name() + " (" + type() + "): " + when + ": " + e.what());
+}
+
+void SpinComponentBase::check_step(double spin_period) {
+  const double h = fixed_step();
+  if (!(h > 0.0)) return;
+  double tau_encounter = std::numeric_limits<double>::infinity();
+  if (params_.boolean("torque")) {
+    // Earth's distance over its speed at up to 10,000 evenly spaced times of the window: its
+    // minimum (at closest approach) is the time over which the torque changes. A table read
+    // outside its span is skipped here (the run reports it where it matters).
+    const double span = ctx_.t_stop - ctx_.t_start;
+    const long n = span > 0 ? std::min(10000L, std::max(1L, long(std::ceil(span / ctx_.sync)))) : 0;
+    for (long k = 0; k <= n; ++k) {
+      const double t = n > 0 ? ctx_.t_start + span * double(k) / double(n) : ctx_.t_start;
+      try {
+        const double v = earth_velocity_.at(t).norm();
+        if (v > 0.0) tau_encounter = std::min(tau_encounter, earth_position_.at(t).norm() / v);
+      } catch (const RunError&) {
+      }
+    }
+  }
+  const StepCheck c = check_fixed_step(h, spin_period, tau_encounter, "step");
+  if (c.coarse) warn(c.warning);
 }
 
 void SpinComponentBase::initialize(double t0) {
@@ -206,6 +230,7 @@ void SpinComponentBase::initialize(double t0) {
   }
   const Vec3 w0 = initial_spin(inertia);
   period_start_ = 2.0 * constants::pi / w0.norm();
+  check_step(period_start_);
   try {
     prop_ = make_propagator(RigidBodyModel(inertia, ephemeris, earth_gm_.value()));
   } catch (const std::invalid_argument& e) {
@@ -226,12 +251,10 @@ void SpinComponentBase::initialize(double t0) {
       try {
         shot_ = shoot_start_attitude(*prop_, t0, orientation_.t_target, target, w0, opt);
         shot_with_ = prop_->describe();
-      } catch (const SpinError& first) {
-        // An integrator failure is final; a stalled Newton means the run's integrator is too
-        // noisy for the tolerance: shoot with a tighter one and let the run meet the target
-        // to its own accuracy (measured and reported below).
-        if (std::string(first.what()).find("no convergence") == std::string::npos)
-          fail("shooting for " + orientation_.describe(), first);
+      } catch (const ShootingNotConverged& first) {
+        // A stalled Newton means the run's integrator is too noisy for the tolerance: shoot
+        // with a tighter one; the run must then still meet the target to the tolerance
+        // (checked below). Any other SpinError (an integrator failure) is final.
         std::unique_ptr<SpinPropagator> tight;
         try {
           tight = make_shooting_propagator(RigidBodyModel(inertia, ephemeris, earth_gm_.value()));
@@ -267,6 +290,14 @@ void SpinComponentBase::initialize(double t0) {
       log(name() + ": shooting for " + orientation_.describe() + ": " + std::to_string(shot_.iterations) +
           " Newton iterations (" + std::to_string(shot_.propagations) + " propagations), residual " + hist +
           " rad; the run meets the target to " + fmt("%.2e", run_residual_) + " rad");
+      // The orientation asked for is the point of the run: one the run's own integrator does
+      // not reach is a failure (exit 1), not a result with a footnote.
+      if (!(run_residual_ <= opt.tolerance))
+        throw RunError(name() + " (" + type() + "): the run meets the target attitude of " + orientation_.describe() +
+                       " only to " + fmt("%.3g", run_residual_) + " rad, above shooting.tolerance " +
+                       fmt("%.3g", opt.tolerance) + " rad (the shooting itself reached " + fmt("%.3g", shot_.residual) +
+                       " rad with " + shot_with_ + "): the run's integrator is too coarse for the tolerance; " +
+                       accuracy_hint() + ", or raise shooting.tolerance");
     }
   }
   try {

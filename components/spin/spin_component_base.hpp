@@ -78,11 +78,19 @@ class SpinComponentBase : public Component {
   /// with the start attitude, so its result is a noisy function of it at the rtol level).
   /// nullptr: no fallback (fixed-step RK4 is a smooth function of the start).
   virtual std::unique_ptr<SpinPropagator> make_shooting_propagator(RigidBodyModel) const { return nullptr; }
+  /// What to change when the run's integrator misses the target attitude, naming the key and
+  /// its value ("tighten rtol (now 1e-10)").
+  virtual std::string accuracy_hint() const = 0;
+  /// The step a fixed-step integrator takes with this run's sync interval, s; 0 for adaptive
+  /// integrators (they choose their own).
+  virtual double fixed_step() const { return 0.0; }
 
  private:
   Vec3 initial_spin(const Mat3& inertia);
   Quat target_attitude(double t) const;
   [[noreturn]] void fail(const std::string& when, const std::exception& e) const;
+  /// Warns when fixed_step() is coarse against the spin period or the encounter (step_rule).
+  void check_step(double spin_period);
 
   OrientationChoice orientation_;
   Input<BodyModelPtr> body_;

@@ -1,13 +1,27 @@
 #include "components/surface/acceleration_component.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 #include "components/surface/effective_acceleration.hpp"
+#include "components/surface/roche_limit.hpp"
 #include "framework/angles.hpp"
 #include "framework/registry.hpp"
 
 namespace tidesurf {
+
+namespace {
+/// si / per to four significant digits ("3.417 Earth radii", "173.2 m"), whole numbers from
+/// 10,000 on ("21797 km", not "2.18e+04 km"), then the unit.
+std::string short_quantity(double si, double per, const char* unit) {
+  const double v = si / per;
+  char buf[64];
+  std::snprintf(buf, sizeof buf, std::fabs(v) >= 1e4 && std::fabs(v) < 1e12 ? "%.0f %s" : "%.4g %s", v, unit);
+  return buf;
+}
+}  // namespace
 
 ComponentInfo SurfaceAcceleration::info() {
   ComponentInfo i;
@@ -70,7 +84,44 @@ void SurfaceAcceleration::connect(Bus& bus) {
 void SurfaceAcceleration::initialize(double t0) {
   stats_ = std::make_shared<SlopeStatistics>(body_.value()->facet_count());
   stats_signal_->set(stats_);
+  if (use_tide_) check_closest_approach();
   sample(t0);
+}
+
+void SurfaceAcceleration::check_closest_approach() {
+  const BodyModel& body = *body_.value();
+  // Earth's distance at the times the run samples (the sync times; at most 100,000 of them,
+  // evenly spaced beyond that). A table read outside its span is skipped here: the run stops
+  // there with its own message.
+  const double span = ctx_.t_stop - ctx_.t_start;
+  const long n = span > 0 ? std::min(100000L, std::max(1L, long(std::ceil(span / ctx_.sync)))) : 0;
+  double d_min = std::numeric_limits<double>::infinity(), t_min = ctx_.t_start;
+  for (long k = 0; k <= n; ++k) {
+    const double t = n > 0 ? ctx_.t_start + span * double(k) / double(n) : ctx_.t_start;
+    try {
+      const double d = earth_.at(t).norm();
+      if (d < d_min) d_min = d, t_min = t;
+    } catch (const RunError&) {
+    }
+  }
+  if (!std::isfinite(d_min)) return;
+  double r_body = 0;
+  for (const Vec3& v : body.mesh.vertices) r_body = std::max(r_body, v.norm());
+  if (!(d_min > r_body))
+    params_.fail("tide", "Earth's centre comes within " + short_quantity(d_min, 1e3, "km") + " of the body's centre at t = " +
+                             short_quantity(t_min, 3600, "h") + ", inside the body (its farthest vertex is at " +
+                             short_quantity(r_body, 1, "m") + "): this is no flyby; check the ephemeris (perigee_radius, "
+                             "the table's units) or set tide: none");
+  const double roche = fluid_roche_limit(earth_gm_.value(), body.density);
+  if (d_min < roche) {
+    warn("Earth comes within " + short_quantity(d_min, 1e3, "km") + " (" +
+         short_quantity(d_min, constants::R_earth, "Earth radii") + ") at t = " + short_quantity(t_min, 3600, "h") +
+         ", inside the fluid Roche limit " + short_quantity(roche, 1e3, "km") + " (" +
+         short_quantity(roche, constants::R_earth, "Earth radii") + "; 2.44 (3 GM_E / (4 pi G rho))^(1/3) at the body's "
+         "bulk density " + short_quantity(body.density, 1, "kg/m^3") +
+         "): a strengthless rubble pile is torn apart there, which a fixed shape does not follow; slopes and "
+         "resurfacing inside it are not a prediction");
+  }
 }
 
 void SurfaceAcceleration::advance(double, double t_to) { sample(t_to); }
@@ -98,9 +149,25 @@ void SurfaceAcceleration::sample(double t) {
     theta[i] = slopes[i].lofting ? std::nan("") : slopes[i].slope;
     lofting_now_ += slopes[i].lofting;
   }
+  if (lofting_now_ > 0 && lofting_most_ == 0) lofting_first_t_ = t;
+  if (lofting_now_ > lofting_most_) lofting_most_ = lofting_now_, lofting_most_t_ = t;
   stats_->add(t, slopes);
   accel_signal_->append(t, std::move(a));
   slope_signal_->append(t, std::move(theta));
+}
+
+void SurfaceAcceleration::finalize() {
+  size_t ever = 0;
+  for (const auto& f : stats_->summaries()) ever += f.lofting_ever;
+  if (ever == 0) return;
+  char buf[400];
+  std::snprintf(buf, sizeof buf,
+                "%zu of %zu facets are lofting at some time (negative effective normal gravity, n . a_net > 0: grains "
+                "there leave the surface), first at t = %s, most at once %zu at t = %s; their slopes are undefined and "
+                "they are left out of the slope statistics and of resurfacing",
+                ever, stats_->summaries().size(), short_quantity(lofting_first_t_, 3600, "h").c_str(), lofting_most_,
+                short_quantity(lofting_most_t_, 3600, "h").c_str());
+  warn(buf);
 }
 
 std::vector<std::pair<std::string, double>> SurfaceAcceleration::summary_values() const {

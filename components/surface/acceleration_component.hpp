@@ -18,11 +18,15 @@ class SurfaceAcceleration : public Component {
   void connect(Bus& bus) override;
   void initialize(double t0) override;
   void advance(double t_from, double t_to) override;
+  void finalize() override;
   std::vector<std::string> summary() const override;
   std::vector<std::pair<std::string, double>> summary_values() const override;
 
  private:
   void sample(double t);
+  /// Earth's closest approach over the window: exit 2 inside the body, a warning inside the
+  /// Roche limit (roche_limit.hpp).
+  void check_closest_approach();
   Input<BodyModelPtr> body_;
   Input<FacetField<Vec3>> gravity_;
   Input<Quat> attitude_;
@@ -35,6 +39,8 @@ class SurfaceAcceleration : public Component {
   std::shared_ptr<SlopeStatistics> stats_;
   std::shared_ptr<ConstantSignal<SlopeStatisticsPtr>> stats_signal_;
   size_t lofting_now_ = 0;
+  size_t lofting_most_ = 0;                       ///< most facets lofting at one sample
+  double lofting_first_t_ = 0, lofting_most_t_ = 0;  ///< s, when lofting began, when it peaked
 };
 
 }  // namespace tidesurf

@@ -111,3 +111,38 @@ TEST(RandomAttitude, ReproducibleAndUniformOnSO3) {
   for (int c : oct) chi2 += (c - N / 8.0) * (c - N / 8.0) / (N / 8.0);
   EXPECT_LT(chi2, 24.3);
 }
+
+// Issue 18, class 6: a shooting that stalls above its tolerance throws its own type (the spin
+// component retries on the type, not on the message's words) and carries the residuals.
+TEST(EncounterOrientation, ShootingThatStallsThrowsShootingNotConverged) {
+  const test::Hyperbola h;
+  const Vec3 w0(0, 0, 2 * kPi / (30.6 * kHour));
+  const Quat target = encounter_target_attitude({0, 1}, h.earth(0.0), h.earth_velocity(0.0));
+  // One Newton iteration from the torque-free guess (off by ~4e-3 rad) cannot reach 1e-15 rad.
+  CvodeOptions o;
+  o.rtol = 1e-6;
+  CvodePropagator cv(apophis_model(h), o);
+  ShootingOptions so;
+  so.tolerance = 1e-15;
+  so.max_iterations = 1;
+  try {
+    shoot_start_attitude(cv, -3 * kHour, 0.0, target, w0, so);
+    FAIL() << "expected ShootingNotConverged";
+  } catch (const ShootingNotConverged& e) {
+    EXPECT_EQ(e.history().size(), 2u);  // the guess and one iteration
+    EXPECT_GT(e.history().back(), so.tolerance);
+    EXPECT_LT(e.history().back(), e.history().front());
+  }
+  // An integrator failure is a SpinError but not a ShootingNotConverged.
+  CvodeOptions starved = o;
+  starved.max_num_steps = 1;
+  starved.max_step = 1.0;
+  CvodePropagator cv2(apophis_model(h), starved);
+  try {
+    shoot_start_attitude(cv2, -3 * kHour, 0.0, target, w0, so);
+    FAIL() << "expected a SpinError";
+  } catch (const ShootingNotConverged&) {
+    FAIL() << "an integrator failure reported as a stalled shooting";
+  } catch (const SpinError&) {
+  }
+}
