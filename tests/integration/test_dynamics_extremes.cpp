@@ -84,6 +84,9 @@ TEST(DynamicsExtremes, SpinNearBreakupPeriod) {
   // elongated body's tips loft, centrifugal acceleration dominates, nothing becomes NaN.
   DynamicsCase c;
   c.period = "2.3 h";
+  // Near breakup the run at rtol 1e-10 misses the 1e-10 rad shooting target (2.1e-9 rad),
+  // which is exit 1; this test is about the spin, so the propagation is tightened.
+  c.spin_extra = "    rtol: 1e-12\n";
   CaseRun r = run_case("breakup", c);
   ASSERT_EQ(r.result.exit_code, 0) << r.result.output;
   check_tape_finite(r.dir + "/out/tape.bin");

@@ -24,6 +24,9 @@ Quat perigee_attitude(const std::string& name, const std::string& orientation, s
   DynamicsCase c;
   c.shape = write_ellipsoid(dir + "/e.obj", 0.21, 0.17, 0.15);
   c.window = "start: -3 h, stop: 1 h, sync: 600 s";
+  // The run must meet its shooting target (1e-10 rad, else exit 1); at rtol 1e-10 the 600 s
+  // sync on this ellipsoid misses it by 1.4e-10 rad, so the propagation is tightened.
+  c.spin_extra = "    rtol: 1e-12\n";
   c.orientation = orientation;
   c.outputs = "[spin_csv]";
   Result r = run("run " + write(dir + "/s.yaml", scenario_text(c)) + " --out " + dir + "/out");
