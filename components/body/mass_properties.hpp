@@ -1,6 +1,6 @@
 // Mass properties of a homogeneous polyhedron (exact, from signed tetrahedra) and the body
 // model every other family uses: the mesh moved into the principal-axis body frame of
-// DESIGN.md (origin at the centre of mass, x = smallest moment, z = largest, right-handed) with
+// docs/design.md (origin at the centre of mass, x = smallest moment, z = largest, right-handed) with
 // its per-facet geometry cached once.
 #pragma once
 

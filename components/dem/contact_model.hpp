@@ -1,4 +1,4 @@
-// The contact law of DESIGN.md "DEM patch", for one contact, inline for the hot loops.
+// The contact law of docs/design.md "DEM patch", for one contact, inline for the hot loops.
 // Conventions: n is the unit vector from particle i towards its partner j (for the floor,
 // n = -z); `vrel` is the velocity of i's contact point relative to j's; `wrel` = w_i - w_j.
 // The returned force acts on i (j gets its negative); the returned couple (rolling + twisting)

@@ -1,6 +1,6 @@
 // Parameters of the soft-sphere DEM engine (pkdgrav SSDEM, Schwartz et al. 2012; rolling and
 // twisting after Zhang et al. 2017), and the contact constants derived from them.
-// All quantities SI. The contact model itself is the contract in DESIGN.md "DEM patch".
+// All quantities SI. The contact model itself is the contract in docs/design.md "DEM patch".
 #pragma once
 
 #include <cmath>
@@ -34,7 +34,7 @@ struct DemParams {
                                ///< counted, frozen and removed from the contact search
   bool floor = true;           ///< rigid plane z = 0 (infinite mass and radius, same model)
 
-  // ---- contact model (DESIGN.md: seed-study values) ----
+  // ---- contact model (docs/design.md: seed-study values) ----
   double eps_n = 0.55;         ///< normal coefficient of restitution, (0, 1]
   double eps_t = 0.55;         ///< tangential "restitution" that sets the tangential dashpot
   double mu_s = 1.0;           ///< static (Coulomb) friction coefficient, >= 0
@@ -122,7 +122,7 @@ ContactConstants derive_constants(const DemParams& p, double r_min, double r_max
                                   double m_max);
 
 /// Dashpot factor alpha with C = alpha sqrt(mu): a binary collision of reduced mass mu with
-/// linear spring k and dashpot C rebounds with restitution eps exactly (DESIGN.md, factor 2).
+/// linear spring k and dashpot C rebounds with restitution eps exactly (docs/design.md, factor 2).
 double dashpot_factor(double k, double eps);
 
 /// Damping ratio zeta = C / (2 sqrt(k mu)) of a collision with restitution eps.

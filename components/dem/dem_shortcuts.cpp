@@ -1,4 +1,4 @@
-// Shortcuts that skip work the physics does not need (DESIGN.md "Accuracy against speed"):
+// Shortcuts that skip work the physics does not need (docs/design.md "Accuracy against speed"):
 // the quiescent skip of advance_to() and the frozen substrate; and the optional self-gravity
 // field, which rides on the same per-grain hooks. Each is off by default and has
 // its error measured against the full computation (docs/accuracy-vs-speed.md).

@@ -1,5 +1,5 @@
 // The DEM engine: spheres in a periodic (x, y) box on a rigid floor, integrated with
-// kick-drift-kick velocity Verlet under the contact law of DESIGN.md and a uniform,
+// kick-drift-kick velocity Verlet under the contact law of docs/design.md and a uniform,
 // time-varying external acceleration g(t).
 //
 // Determinism: each pair force is computed once into a per-pair buffer, then every particle

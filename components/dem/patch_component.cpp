@@ -47,9 +47,9 @@ ComponentInfo DemPatch::info() {
       "Builds (or reuses, cached by parameters and seed) a bed of polydisperse spheres in a periodic box on a "
       "rigid floor, turns the acceleration from the bed normal to the facet's initial direction over tilt_time, "
       "settles, then drives it with the facet's patch-frame history from the tape (z outward normal, x initial "
-      "downslope). Contact model of DESIGN.md (linear spring-dashpot with restitution-exact damping, tangential, "
+      "downslope). Contact model of docs/design.md (linear spring-dashpot with restitution-exact damping, tangential, "
       "rolling and twisting springs with caps). Writes DIR/patch_<facet>/moved.csv, particles.pvd, result.json "
-      "(resurfaced area by the observer of DESIGN.md). Checkpoints every checkpoint_minutes; a rerun resumes.";
+      "(resurfaced area by the observer of docs/design.md). Checkpoints every checkpoint_minutes; a rerun resumes.";
   i.parameters.path("tape", "", "Tape of a dynamics run (DIR/tape.bin of an apophis_2029_* scenario).").existing();
   i.parameters.integer("facet", "-1", "Facet to simulate (-1: the one with the largest slope rise below the seed's friction angle, " +
                                           format_quantity(deg_to_rad(dem::kSeedFrictionAngleDeg), "deg") + ").")

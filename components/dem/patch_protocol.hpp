@@ -1,4 +1,4 @@
-// The protocol of one DEM patch (DESIGN.md "DEM patch"): build (or reuse) a settled bed, tilt
+// The protocol of one DEM patch (docs/design.md "DEM patch"): build (or reuse) a settled bed, tilt
 // the acceleration from the bed normal to the facet's initial direction, settle, then drive the
 // bed with the facet's encounter history and record which grains move. Checkpoints at every
 // stage end and every few minutes of wall time let a killed run resume, bit-identically.

@@ -2,7 +2,7 @@
 // encounter exposes, measured in map view (projected onto the patch plane x-y, z = facet
 // outward normal). Plain functions on plain arrays; the resurfacing component wraps them.
 //
-// DESIGN.md "Resurfacing observer". For every counted particle i (moved significantly AND in
+// docs/design.md "Resurfacing observer". For every counted particle i (moved significantly AND in
 // the top layer at the encounter start), with d_i = |displacement| and R_i its radius:
 //   A_sph,i = pi/2 R_i^2 (1 - cos phi_i),  phi_i = min(d_i / R_i, pi)
 //             (the map-view area of the part of the sphere that was facing down and now faces
@@ -72,7 +72,7 @@ std::vector<std::uint8_t> top_layer_flags(const std::vector<double>& radius,
                                           const std::vector<Vec3>& initial_position,
                                           const PatchBox& box, const TopLayerOptions& opt = {});
 
-/// 1 for each particle with |d_i| > threshold * R_i (DESIGN.md: threshold 0.5 by default).
+/// 1 for each particle with |d_i| > threshold * R_i (docs/design.md: threshold 0.5 by default).
 std::vector<std::uint8_t> moved_flags(const std::vector<double>& radius,
                                       const std::vector<Vec3>& displacement,
                                       double threshold = 0.5);

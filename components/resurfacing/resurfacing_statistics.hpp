@@ -1,4 +1,4 @@
-// Statistics of the patch results and their extrapolation to every facet (DESIGN.md
+// Statistics of the patch results and their extrapolation to every facet (docs/design.md
 // "Resurfacing observer", issue 6 items 4-6).
 //
 // 1. Bins: patch results (initial slope, maximum slope change, resurfaced %) are binned on a

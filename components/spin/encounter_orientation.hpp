@@ -1,4 +1,4 @@
-// Encounter orientation (DESIGN.md): the body attitude at perigee as a named case (Earth on a
+// Encounter orientation (docs/design.md): the body attitude at perigee as a named case (Earth on a
 // chosen body axis at closest approach), the start attitude that meets it (shooting), and
 // random attitudes uniform on SO(3).
 //

@@ -1,4 +1,4 @@
-// Initial (pre-encounter) spin states (DESIGN.md, Rotation): principal-axis rotation about the
+// Initial (pre-encounter) spin states (docs/design.md, Rotation): principal-axis rotation about the
 // body z axis (largest moment), or the short-axis-mode tumbling of Pravec et al. (2014).
 #pragma once
 

@@ -1,4 +1,4 @@
-// Rigid-body rotation under Earth's gravity-gradient torque (DESIGN.md, Rotation):
+// Rigid-body rotation under Earth's gravity-gradient torque (docs/design.md, Rotation):
 //   I w_dot + w x I w = 3 GM_E/|R|^5 (R x I R),   R = Earth's position in the body frame,
 //   q_dot = -1/2 [0, w] (x) q   (attitude.hpp derives the sign for q inertial -> body).
 // The ODE state is 7 numbers: q as (w, x, y, z) then omega (body frame, rad/s).

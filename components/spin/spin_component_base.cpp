@@ -44,7 +44,7 @@ void SpinComponentBase::declare_common(ParameterSet& p) {
   p.choice("spin.mode", {"principal", "tumbling"}, "principal",
            "Pre-encounter spin at the window start: principal-axis rotation about body z (largest moment), or the "
            "short-axis-mode tumbling of Pravec et al. (2014) with the two periods below (docs/spin.md).");
-  p.real("spin.period", "h", "30.6 h", "Rotation period of the principal-axis spin (DESIGN.md: 30.6 h).").above(0);
+  p.real("spin.period", "h", "30.6 h", "Rotation period of the principal-axis spin (docs/design.md: 30.6 h).").above(0);
   p.real("spin.precession_period", "h", "27.38 h",
          "Tumbling only: precession period P_phi of body z about the angular momentum (Pravec et al. 2014).")
       .above(0);

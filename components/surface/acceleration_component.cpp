@@ -26,7 +26,7 @@ std::string short_quantity(double si, double per, const char* unit) {
 ComponentInfo SurfaceAcceleration::info() {
   ComponentInfo i;
   i.type = "surface.acceleration";
-  i.summary = "Net acceleration and slope at every facet: self-gravity + Earth's tide + rotation (DESIGN.md).";
+  i.summary = "Net acceleration and slope at every facet: self-gravity + Earth's tide + rotation (docs/design.md).";
   i.description =
       "a_net = a_g + a_t - w_dot x r - w x (w x r) at each facet centroid (body frame), Coriolis zero for grains at "
       "rest. Slope theta = acos(-n . a_net/|a_net|); a facet where n . a_net > 0 is lofting (reported, not a slope). "

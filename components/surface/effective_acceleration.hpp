@@ -1,5 +1,5 @@
 // Effective acceleration felt by a grain at rest on the rotating surface, and the slope it
-// makes with the local surface (DESIGN.md, Effective surface acceleration). Header-only.
+// makes with the local surface (docs/design.md, Effective surface acceleration). Header-only.
 //
 //   a_net = a_g + a_t - w_dot x r - w x (w x r)
 // (Euler term and centrifugal term; Coriolis is zero for grains at rest in the body frame).

@@ -1,7 +1,7 @@
 // Per-facet slope statistics over an encounter window, accumulated one time sample at a time
 // (so a run never has to hold the whole slope history in memory). Header-only.
 //
-// DESIGN.md: slope variation dtheta(t) = theta(t) - theta(t_start); the maximum slope change
+// docs/design.md: slope variation dtheta(t) = theta(t) - theta(t_start); the maximum slope change
 // of a facet is the signed dtheta of largest magnitude in the window; lofting samples
 // (n . a_net > 0) are reported as lofting, not as slopes.
 // Policy for lofting samples (documented in docs/spin.md): they set `lofting_ever` and are

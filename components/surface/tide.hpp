@@ -1,7 +1,7 @@
 // Earth's tidal (differential) acceleration at a point of the body. Header-only so that any
 // family (spin tests, surface components, benches) can use it without a link dependency.
 //
-// Exact form (DESIGN.md, Tide):  a_t = GM_E [ (R - r)/|R - r|^3 - R/|R|^3 ]
+// Exact form (docs/design.md, Tide):  a_t = GM_E [ (R - r)/|R - r|^3 - R/|R|^3 ]
 //   R: Earth's position in the body frame (m), r: field point in the body frame (m).
 // Written naively, both terms are ~GM_E/|R|^2 and their difference is ~|r|/|R| of that, so
 // for |r|/|R| = 1e-6 half of the double's digits cancel. tide_exact() regroups it as

@@ -235,7 +235,7 @@ TEST(DemBed, BuildKilledMidwayResumesToTheUninterruptedBed) {
 // angle of $\phi = 35.1^\circ$ ... which results in a typical initial patch packing to a bulk
 // density of 2.2 g cm$^{-3}$" (Table 1: "Initial Patch Bulk Density & $\rho_b$ & 2.2 g
 // cm$^{-3}$"), and Sec. 5 (Future work): "The initial patch used for the DEM modeling stages
-// has a $\sim$45 per cent porosity"; DESIGN.md: "bulk density about 2.2 g/cm^3".
+// has a $\sim$45 per cent porosity"; docs/design.md: "bulk density about 2.2 g/cm^3".
 //
 // Reduced bed: 286 grains in 1.6 x 1.6 m, the seed's areal density (7141 in 8 x 8 m), so the
 // same ~0.63 m depth and the same interior slab [R_max, h - R_max] that the report measures;

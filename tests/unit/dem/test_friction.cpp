@@ -73,7 +73,7 @@ TEST(DemFriction, InclineHoldsBelowRollingCapAndRollsAbove) {
 
 // Rolling on a flat floor: the rolling couple, capped at M = mu_r beta R m g, decelerates
 // v = w R: m dv/dt = F, I dw/dt = -R F - M  =>  dv/dt = -M R/(I + m R^2) = -(5/7) mu_r beta g.
-// (DESIGN.md's cap mu_r beta R_r |F_n| with R_r = R for the floor; Zhang et al. 2017 write
+// (docs/design.md's cap mu_r beta R_r |F_n| with R_r = R for the floor; Zhang et al. 2017 write
 // the same cap as a rolling force mu_r |F_n| acting at the lever beta R_r.)
 TEST(DemFriction, RollingSphereDeceleratesAtFiveSeventhsMuRBetaG) {
   const DemParams p = floor_params();

@@ -1,6 +1,6 @@
 // Test-local two-body hyperbola for Earth relative to the asteroid (the real ephemeris
 // component lives in components/ephemeris and is not linked by test_spin).
-// Apophis 2029 defaults (DESIGN.md, Ephemeris): perigee q = 38011.5 km, v_inf = 5.8414 km/s,
+// Apophis 2029 defaults (docs/design.md, Ephemeris): perigee q = 38011.5 km, v_inf = 5.8414 km/s,
 // GM_E = constants::GM_earth. Orbit in the inertial x-y plane, perigee at t = 0 with the
 // asteroid on +x of Earth (so Earth is on -x of the asteroid), motion toward +y (h along +z).
 #pragma once
