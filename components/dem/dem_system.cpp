@@ -675,8 +675,8 @@ void DemSystem::step_once() {
   Particles& p = p_;
   const double g0x = g_last_.x(), g0y = g_last_.y(), g0z = g_last_.z();
   // Sleepers are held fixed only while the active set is on (a loaded file keeps its flags).
-  if (!active_.enabled() && awake_.size() != size()) awake_.assign(size(), 0);
-  const std::uint8_t* zz = active_.enabled() ? asleep_.data() : awake_.data();
+  const bool sleeping = active_.enabled();
+  const std::uint8_t* zz = asleep_.data();
   const KickDrift kd{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
                      p.wx.data(), p.wy.data(), p.wz.data(), pvx_.data(), pvy_.data(),
                      pvz_.data(), pwx_.data(), pwy_.data(), pwz_.data(), p.fx.data(),
@@ -694,13 +694,13 @@ void DemSystem::step_once() {
     // g++ 12 does not vectorise the loop.)
     const long k0 = b * kBlock;
     double fixed_flag[kBlock];
-    for (long k = k0; k < kend; ++k) fixed_flag[k - k0] = (p.lofted[k] | p.frozen[k] | zz[k]) ? 1.0 : 0.0;
+    for (long k = k0; k < kend; ++k) fixed_flag[k - k0] = (p.lofted[k] | p.frozen[k] | (sleeping && zz[k])) ? 1.0 : 0.0;
     if (sg)
       kick_drift<true>(kd, k0, kend, fixed_flag, dt, g0x, g0y, g0z);
     else
       kick_drift<false>(kd, k0, kend, fixed_flag, dt, g0x, g0y, g0z);
     for (long k = k0; k < kend; ++k) {
-      if (p.lofted[k] || p.frozen[k] || zz[k]) continue;
+      if (p.lofted[k] || p.frozen[k] || (sleeping && zz[k])) continue;
       P[0] += p.mass[k] * p.vx[k]; P[1] += p.mass[k] * p.vy[k]; P[2] += p.mass[k] * p.vz[k];
       if (sg) Wsg += p.mass[k] * (p.vx[k] * sgx_[k] + p.vy[k] * sgy_[k] + p.vz[k] * sgz_[k]);
       const double ddx = p.x[k] - xref_[k], ddy = p.y[k] - yref_[k], ddz = p.z[k] - zref_[k];

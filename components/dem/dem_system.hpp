@@ -262,7 +262,6 @@ class DemSystem {
   ActiveSet active_;
   std::vector<std::uint8_t> asleep_;       // 1: asleep (active set); in checkpoints
   std::vector<std::int32_t> rest_checks_;  // consecutive checks at rest; in checkpoints
-  std::vector<std::uint8_t> awake_;        // all zero: the flags step_once uses when the set is off
   std::int64_t slept_grain_steps_ = 0;
   /// One check of the active set: rest tests, the drive's wakes, then sleeps.
   void update_active_set();
