@@ -61,6 +61,8 @@ int max_thread_count() { return kThreadsPerCore * hardware_threads(); }
 namespace {
 
 std::string read_file(const std::string& path) {
+  if (std::filesystem::is_directory(path))
+    throw InputError("'" + path + "' is a folder; give the scenario's .yaml file (e.g. scenarios/apophis_2029_quick.yaml)");
   std::ifstream f(path, std::ios::binary);
   if (!f) throw InputError("cannot read scenario file '" + path + "': no such file or not readable");
   std::ostringstream s;

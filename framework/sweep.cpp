@@ -30,8 +30,9 @@ std::string safe_name(const std::string& s) {
 
 std::vector<SweepCase> read_sweep(const std::string& path, const std::vector<std::string>& overrides) {
   std::ifstream file(path, std::ios::binary);
-  if (!file || std::filesystem::is_directory(path))
-    throw InputError("cannot read scenario file '" + path + "': no such file or not readable");
+  if (std::filesystem::is_directory(path))
+    throw InputError("'" + path + "' is a folder; give the scenario's .yaml file (e.g. scenarios/apophis_2029_quick.yaml)");
+  if (!file) throw InputError("cannot read scenario file '" + path + "': no such file or not readable");
   std::stringstream text;
   text << file.rdbuf();
   YAML::Node root;
@@ -62,9 +63,18 @@ std::vector<SweepCase> read_sweep(const std::string& path, const std::vector<std
   }
   if (YAML::Node c = sweep["cases"]) {
     if (!c.IsMap()) throw InputError(location_of(c, path, "sweep.cases"), "'cases' maps a case name to {key.path: value, ...}");
+    if (c.size() == 0)
+      throw InputError(location_of(c, path, "sweep.cases"),
+                       "'cases' is empty: a sweep needs at least one case {name: {key.path: value}} (or remove 'sweep')");
     for (auto it = c.begin(); it != c.end(); ++it) {
       SweepCase sc;
       sc.name = safe_name(it->first.as<std::string>());
+      // The name is the case's folder: '../x' would become the hidden '.._x', '.' the sweep's own.
+      if (sc.name.empty() || sc.name.front() == '.')
+        throw InputError(location_of(it->first, path, "sweep.cases"),
+                         "the case name '" + it->first.as<std::string>() +
+                             "' names the case's folder and may not be empty or start with '.'; use letters, digits, "
+                             "'-', '_' and '.'");
       if (!it->second.IsMap())
         throw InputError(location_of(it->second, path, "sweep.cases." + sc.name), "a case is a map {key.path: value}");
       for (auto kv = it->second.begin(); kv != it->second.end(); ++kv) {
@@ -86,6 +96,8 @@ std::vector<SweepCase> read_sweep(const std::string& path, const std::vector<std
   std::vector<SourceLocation> value_origins;
   if (YAML::Node v = sweep["values"]) {
     if (!v.IsSequence()) throw InputError(location_of(v, path, "sweep.values"), "'values' is a list");
+    if (v.size() == 0)
+      throw InputError(location_of(v, path, "sweep.values"), "'values' is empty: give at least one value (or remove 'sweep')");
     for (const auto& item : v) {
       if (!item.IsScalar())
         throw InputError(location_of(item, path, "sweep.values"), "each of 'values' is a single value");

@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cstdio>
 #include <map>
 
 #include "framework/errors.hpp"
@@ -99,6 +100,17 @@ void check_yaml_text(const std::string& text, const std::string& label, const Ya
   for (std::size_t i = 0; i < text.size(); ++i) {
     char c = text[i];
     ++column;
+    // YAML 1.2 allows no C0 control character but tab, LF and CR; yaml-cpp would drop a NUL
+    // and read the rest of the value as if it were not there.
+    const auto byte = static_cast<unsigned char>(c);
+    if ((byte < 0x20 && c != '\t' && c != '\n' && c != '\r') || byte == 0x7f) {
+      char code[8];
+      std::snprintf(code, sizeof code, "0x%02X", byte);
+      throw InputError(at(label, line, column), std::string("the YAML contains the control character ") + code +
+                                                    (byte == 0 ? " (NUL)" : "") +
+                                                    "; a scenario is plain text: remove it (YAML allows tab, "
+                                                    "line feed and carriage return only)");
+    }
     if (c == '\n') {
       ++line;
       column = 0;

@@ -286,7 +286,7 @@ def cases():
     add(s, "sweep is a list", "2", "validate s.yaml", {"s.yaml": sweep("  - a\n")})
     add(s, "no cases", "2", "validate s.yaml", {"s.yaml": sweep("  cases: {}\n")})
     add(s, "duplicate case names", "2", "validate s.yaml", {"s.yaml": sweep("  cases:\n    a: {time.sync: 600 s}\n    a: {time.sync: 300 s}\n")})
-    add(s, "case name ../x (made .._x)", "0", "validate s.yaml", {"s.yaml": sweep("  cases:\n    ../x: {time.sync: 600 s}\n")})
+    add(s, "case name ../x (a hidden folder before)", "2", "validate s.yaml", {"s.yaml": sweep("  cases:\n    ../x: {time.sync: 600 s}\n")})
     add(s, "case with a 10 MB stop", "2", "validate s.yaml", {"s.yaml": sweep("  cases:\n    a: {time.stop: 1e18 h}\n")})
 
     # -- outputs and run folders ----------------------------------------------------------------

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -129,9 +130,18 @@ Vec3 parse_vertex(const std::vector<std::string>& tok, std::size_t first, const 
   if (tok.size() < first + 3)
     throw MeshError(where(path, line) + "expected 3 coordinates, got " +
                     std::to_string(tok.size() - first));
-  return Vec3(parse_double(tok[first], path, line), parse_double(tok[first + 1], path, line),
-              parse_double(tok[first + 2], path, line)) *
-         scale;
+  const Vec3 v = Vec3(parse_double(tok[first], path, line), parse_double(tok[first + 1], path, line),
+                      parse_double(tok[first + 2], path, line)) *
+                 scale;
+  // Areas and volumes multiply three coordinates: beyond this they lose all precision long
+  // before they overflow, and no small body is larger than the Sun (7e8 m).
+  if (!(v.cwiseAbs().maxCoeff() <= kMaxVertexCoordinate_m)) {
+    char m[200];
+    std::snprintf(m, sizeof m, "vertex at (%.6g, %.6g, %.6g) m is farther than %.0e m from the origin on an axis; ",
+                  v.x(), v.y(), v.z(), kMaxVertexCoordinate_m);
+    throw MeshError(where(path, line) + m + "check the file's units (length_scale: metres per file unit)");
+  }
+  return v;
 }
 
 std::array<long, 3> parse_facet(const std::vector<std::string>& tok, std::size_t first,

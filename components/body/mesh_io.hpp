@@ -33,6 +33,9 @@ struct TriangleMesh {
   std::string describe_facet(int f) const;
 };
 
+/// The largest |coordinate| a shape file may give, after length_scale (m); see parse_vertex.
+constexpr double kMaxVertexCoordinate_m = 1e10;
+
 struct MeshReadOptions {
   /// Metres per file length unit; 1000 because PDS/OBJ asteroid shapes are in km.
   double length_scale = 1000.0;

@@ -4,6 +4,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <string>
 
 #include "tests/integration/cli_helpers.hpp"
@@ -119,6 +120,53 @@ TEST(ReliabilityParsing, ValidateChecksEverySweepCaseAtItsLine) {
   r = run("validate " + ok);
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("sweep: 2 cases, each valid"));
+}
+
+TEST(ReliabilityParsing, EmptySweepsAndFolderEscapingCaseNamesAreExit2) {
+  // Before: 'cases: {}' ran the scenario once as if there were no sweep (exit 0), and a case
+  // named ../x wrote into the hidden folder .._x.
+  std::string dir = temp_dir("rel_sweep_empty");
+  struct Case {
+    std::string sweep, line, expect;
+  };
+  for (const Case& c : {Case{"sweep:\n  cases: {}\n", ":8:", "'cases' is empty"},
+                        Case{"sweep:\n  key: components.earth.v_inf\n  values: []\n", ":9:", "'values' is empty"},
+                        Case{"sweep:\n  cases:\n    ../x: {components.earth.v_inf: 6 km/s}\n", ":9:",
+                             "may not be empty or start with '.'"}}) {
+    std::string s = write(dir + "/s.yaml", kBase + c.sweep);
+    for (const char* cmd : {"validate", "run"}) {
+      Result r = run(std::string(cmd) + " " + s + " --out " + dir + "/out");
+      EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
+      EXPECT_THAT(r.output, HasSubstr(s + c.line)) << c.sweep;
+      EXPECT_THAT(r.output, HasSubstr(c.expect));
+    }
+    EXPECT_FALSE(std::filesystem::exists(dir + "/out/out.csv")) << "nothing may run: " << c.sweep;
+  }
+}
+
+TEST(ReliabilityParsing, ANulByteInTheFileIsExit2AtItsPlace) {
+  // Before: yaml-cpp dropped the NUL, read the sync as 600 s and the run went on with exit 0.
+  std::string dir = temp_dir("rel_nul");
+  std::string text = kBase;
+  text.replace(text.find("600 s"), 5, std::string("600") + '\0' + " s");
+  std::string s = write(dir + "/s.yaml", text);
+  for (const char* cmd : {"validate", "run"}) {
+    Result r = run(std::string(cmd) + " " + s + " --out " + dir + "/out");
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
+    EXPECT_THAT(r.output, HasSubstr(s + ":1:41"));
+    EXPECT_THAT(r.output, HasSubstr("control character 0x00 (NUL)"));
+  }
+}
+
+TEST(ReliabilityParsing, AFolderGivenAsTheScenarioIsNamedAsAFolder) {
+  // Before: "a scenario is a YAML map", as if the file were empty.
+  std::string dir = temp_dir("rel_folder_scenario");
+  std::filesystem::create_directories(dir + "/s.yaml");
+  for (const char* cmd : {"validate", "run"}) {
+    Result r = run(std::string(cmd) + " " + dir + "/s.yaml --out " + dir + "/out");
+    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
+    EXPECT_THAT(r.output, HasSubstr("s.yaml' is a folder; give the scenario's .yaml file"));
+  }
 }
 
 TEST(ReliabilityParsing, ThreadCountsAreCappedWithAClearMessage) {

@@ -3,6 +3,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "components/body/mesh_io.hpp"
 
 using namespace tidesurf;
@@ -88,6 +90,31 @@ TEST(MeshIo, ErrorsNameFileAndLine) {
   bad_scale.length_scale = -1.0;
   EXPECT_THAT(read_error("formats/cube_counts.txt", bad_scale),
               HasSubstr("length scale must be a positive finite number"));
+}
+
+TEST(MeshIo, CoordinatesBeyondAnySmallBodyAreRefusedAtTheirLine) {
+  // Before: 'v 1e300 1 1' passed the reader and the exact mesh checks, and the polyhedron field
+  // then found an overflowed (zero) facet area: exit 1 far from the cause.
+  const std::string path = ::testing::TempDir() + "/tidesurf_mesh_1e300.obj";
+  {
+    std::ofstream f(path);
+    f << "v -1 -1 -1\nv 1e300 -1 -1\nv 1 1 -1\nv -1 1 -1\nf 1 2 3\nf 1 3 4\n";
+  }
+  MeshReadOptions metres;
+  metres.length_scale = 1.0;
+  try {
+    read_mesh(path, metres);
+    ADD_FAILURE() << "a 1e300 m coordinate was accepted";
+  } catch (const MeshError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("tidesurf_mesh_1e300.obj:2: vertex at (1e+300, -1, -1) m is farther than"));
+    EXPECT_THAT(e.what(), HasSubstr("length_scale"));
+  }
+  // The limit applies after the scale: the unit cube in units of 1e9 m passes, 1e11 m does not.
+  MeshReadOptions big;
+  big.length_scale = 1e9;
+  EXPECT_EQ(read_error("formats/cube_counts.txt", big), "no error");
+  big.length_scale = 1e11;
+  EXPECT_THAT(read_error("formats/cube_counts.txt", big), HasSubstr("farther than 1e+10 m"));
 }
 
 TEST(MeshIo, TetgenNodeFace) {

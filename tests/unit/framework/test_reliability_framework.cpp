@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <chrono>
@@ -84,6 +85,18 @@ TEST(YamlGuard, TextChecksCatchDeepBracketsButNotQuotedOnes) {
   EXPECT_NO_THROW(check_yaml_text("a: 1 # " + std::string(100, '{') + "\n", "x", l));
   l.max_bytes = 10;
   EXPECT_THROW(check_yaml_text(std::string(11, 'a'), "x", l), InputError);
+}
+
+TEST(YamlGuard, ControlCharactersAreRefusedWithTheirPlace) {
+  // yaml-cpp drops a NUL and reads "600\0 s" as "600": a silently wrong value.
+  std::string text = std::string(kToy);
+  std::string e = load_error(text + "x: 600" + std::string(1, '\0') + " s\n");
+  EXPECT_THAT(e, HasSubstr("control character 0x00 (NUL)"));
+  const int last_line = 1 + static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+  EXPECT_THAT(e, HasSubstr("t.yaml:" + std::to_string(last_line) + ":7"));
+  EXPECT_THAT(load_error(kToy, {std::string("components.src.slope=1") + '\x1b'}), HasSubstr("control character 0x1B"));
+  // Tabs in a value, CRLF line ends and UTF-8 text stay legal.
+  EXPECT_NO_THROW(check_yaml_text("a: 'x\ty'\r\nb: \xc2\xb0 deg\r\n", "x", YamlLimits{}));
 }
 
 TEST(SyncSteps, SaturateInsteadOfOverflowing) {
