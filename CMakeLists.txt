@@ -49,13 +49,14 @@ endif()
 add_library(tidesurf_warnings INTERFACE)
 target_compile_options(tidesurf_warnings INTERFACE -Wall -Wextra -Wpedantic)
 
-# Version and git revision for the run manifest.
-execute_process(COMMAND git rev-parse --short HEAD WORKING_DIRECTORY ${CMAKE_SOURCE_DIR}
-                OUTPUT_VARIABLE TIDESURF_GIT_REVISION OUTPUT_STRIP_TRAILING_WHITESPACE
-                ERROR_QUIET RESULT_VARIABLE _git_rc)
-if(NOT _git_rc EQUAL 0)
-  set(TIDESURF_GIT_REVISION "unknown")
-endif()
+# Git revision for the run manifest and result files, read at every build (not at configure
+# time, which left it naming the commit of the last cmake run): cmake/revision.cmake.
+set(TIDESURF_REVISION_HEADER ${CMAKE_BINARY_DIR}/generated/tidesurf_revision.hpp)
+add_custom_target(tidesurf_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${TIDESURF_REVISION_HEADER}
+          -P ${CMAKE_SOURCE_DIR}/cmake/revision.cmake
+  BYPRODUCTS ${TIDESURF_REVISION_HEADER}
+  COMMENT "git revision for the manifest" VERBATIM)
 
 include(GNUInstallDirs)
 
@@ -77,8 +78,11 @@ add_library(tidesurf_framework STATIC ${TIDESURF_FRAMEWORK_SOURCES})
 target_include_directories(tidesurf_framework PUBLIC ${CMAKE_SOURCE_DIR})
 tidesurf_library_code(tidesurf_framework)
 # Only the runner (manifest, version string) sees the revision, so a new commit recompiles one file.
-set_source_files_properties(${CMAKE_SOURCE_DIR}/framework/runner.cpp PROPERTIES COMPILE_DEFINITIONS
-  "TIDESURF_VERSION=\"${PROJECT_VERSION}\";TIDESURF_GIT_REVISION=\"${TIDESURF_GIT_REVISION}\"")
+set_source_files_properties(${CMAKE_SOURCE_DIR}/framework/runner.cpp PROPERTIES
+  COMPILE_DEFINITIONS "TIDESURF_VERSION=\"${PROJECT_VERSION}\""
+  INCLUDE_DIRECTORIES ${CMAKE_BINARY_DIR}/generated
+  OBJECT_DEPENDS ${TIDESURF_REVISION_HEADER})
+add_dependencies(tidesurf_framework tidesurf_revision)
 # The plotting scripts are found in the source tree by its absolute path (__FILE__ is relative
 # under ccache's base_dir or -ffile-prefix-map).
 set_source_files_properties(${CMAKE_SOURCE_DIR}/components/output/plot_script.cpp PROPERTIES COMPILE_DEFINITIONS

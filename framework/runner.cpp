@@ -20,9 +20,7 @@
 #ifndef TIDESURF_VERSION
 #define TIDESURF_VERSION "0.0.0"
 #endif
-#ifndef TIDESURF_GIT_REVISION
-#define TIDESURF_GIT_REVISION "unknown"
-#endif
+#include "tidesurf_revision.hpp"  // TIDESURF_GIT_REVISION, written at build time (cmake/revision.cmake)
 
 namespace tidesurf {
 

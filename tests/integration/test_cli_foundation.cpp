@@ -46,6 +46,18 @@ TEST(CliFoundation, TrajectoryScenarioWritesTheDocumentedColumns) {
   EXPECT_THAT(manifest, HasSubstr("\"git_revision\""));
 }
 
+TEST(CliFoundation, TheVersionNamesTheCommitTheBinaryWasBuiltFrom) {
+  // The revision used to be read when cmake configured, so a binary built after later commits
+  // named an older one in every manifest and result file. It is read at build time now.
+  Result head = run_command("git -C " + std::string(TIDESURF_SOURCE_DIR) + " rev-parse --short=7 HEAD");
+  if (head.exit_code != 0) GTEST_SKIP() << "the source tree is not a git checkout: the revision is 'unknown'";
+  std::string commit = head.output.substr(0, head.output.find('\n'));
+  Result v = run("--version");
+  ASSERT_EQ(v.exit_code, 0) << v.output;
+  EXPECT_THAT(v.output, ::testing::AnyOf(HasSubstr("(git " + commit + ")"), HasSubstr("(git " + commit + "-dirty)")))
+      << "HEAD is " << commit << ": the binary is older than the checkout (rebuild) or its revision is stale";
+}
+
 TEST(CliFoundation, ValidatePrintsTheResolvedGraph) {
   Result r = run("validate " + kTrajectory);
   ASSERT_EQ(r.exit_code, 0) << r.output;
