@@ -14,8 +14,9 @@
 #     occupy, and a second in the 4 largest (24 patches left most bins empty, the steep ones
 #     included: docs/performance.md "The quick study"); 150 spheres in a 1.5 m box instead of
 #     7141 in 8 m;
-#   - tilt and settle 0.05 h each instead of 4 h and 2 h; a softer contact (expected speed
-#     0.002 m/s: k_n 100 times lower, dt 10 times longer). Their effects: docs/accuracy-vs-speed.md.
+#   - tilt and settle 0.05 h each instead of 4 h and 2 h. The contact is the default patch's, the
+#     seed's own (seed_table, dt 7.2 ms; until 12-20 the quick had the overlap rule at 0.002 m/s,
+#     dt ~4 ms). The reductions' effects: docs/accuracy-vs-speed.md.
 scenario:
   name: apophis_2029_quick
   description: Reduced tidal resurfacing study of Apophis (3 orientations, one table of 48 small patches).
@@ -50,7 +51,6 @@ components:
     box: 1.5 m
     tilt_time: 0.05 h
     settle_time: 0.05 h
-    expected_speed: 0.002 m/s
     record_interval: 300 s
     cache_dir: ../out/bed_cache         # beds shared by every patch
   map:

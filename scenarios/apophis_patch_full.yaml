@@ -1,9 +1,12 @@
-# One DEM patch with the seed study's full parameters (Kim et al. 2023): 7141 spheres of
+# The default DEM patch: the seed study's full parameters (Kim et al. 2023): 7141 spheres of
 # 5.96-17.86 cm (cumulative slope -3) in an 8 x 8 m periodic box, eps_n = eps_t = 0.55,
-# mu_s = 1.0, mu_r = 1.05, mu_t = 1.3, beta = 0.7, bulk density 2.2 g/cm^3, 4 h tilt, 2 h settle,
-# then the 6 h encounter. About 1e8 steps (7.2e11 particle-steps): ~13 h on one core, ~8-9 h on
-# two at the engine's measured rate (15-16 M particle-steps/s per core, docs/performance.md) --
-# an overnight job, not something to start on a laptop by accident.
+# mu_s = 1.0, mu_r = 1.05, mu_t = 1.3, beta = 0.7, bulk density 2.2 g/cm^3, the seed's own
+# contact (contact_law: seed_table, the default: k_n proportional to the reduced mass, which
+# reproduces its Table 1, C_n = C_t in [9.78, 263] kg/s; dt 7.2 ms), 4 h tilt, 2 h settle, then
+# the 6 h encounter; no shortcut (docs/dem.md "The default patch"). 6.0e6 steps (4.3e10
+# particle-steps): ~46 min of one core at 15.4 M particle-steps/s (a host with AVX-512), ~3 h at
+# the 3.9 M of a host without (docs/performance.md). The stiffer overlap-rule contact at
+# 0.02 m/s (--set components.patch.contact_law=constant_stiffness) takes 1e8 steps, ~13 h.
 #   scripts/tidesurf run scenarios/apophis_2029_x.yaml
 #   scripts/tidesurf run scenarios/apophis_patch_full.yaml
 # A killed run resumes from its last checkpoint (every 10 min of wall time).
@@ -17,5 +20,6 @@ components:
     type: dem.patch
     tape: ../out/apophis_2029_x/tape.bin
     facet: -1
+    contact_law: seed_table      # the default, written out
     snapshot_interval: 600 s
     cache_dir: ../out/bed_cache

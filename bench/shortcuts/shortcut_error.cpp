@@ -87,6 +87,7 @@ double env_or(const char* name, double fallback) {
 PatchProtocol reduced_protocol(const std::string& cache) {
   PatchProtocol P;  // as patch_protocol_from() makes it for scenarios/apophis_patch.yaml
   P.params.Lx = P.params.Ly = 2.0;
+  P.params.contact_law = ContactLaw::constant_stiffness;
   P.params.expected_speed = kBedSpeed;
   P.bed.count = 300;
   P.seed = std::getenv("SEED") ? std::strtoull(std::getenv("SEED"), nullptr, 10) : 1;  // bed realisation

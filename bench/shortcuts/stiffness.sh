@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Does the soft contact of the reduced scenarios (expected_speed 0.002 m/s) change the moved
-# count against a stiffer one (0.006, and 0.02 m/s as in scenarios/apophis_patch_full.yaml)?
+# count against a stiffer one (0.006, and 0.02 m/s, the patch's default contact until 12-20)?
 # docs/dem.md "Contact stiffness" has the results and what they say.
 #
 #   bench/shortcuts/stiffness.sh [OUT_DIR=out/stiffness]

@@ -56,10 +56,12 @@ int main(int argc, char** argv) {
   PatchProtocol P;
   P.params.Lx = P.params.Ly = number(a, "box");
   P.bed.count = static_cast<std::size_t>(number(a, "count"));
-  if (a.at("contact") == "seed_table")
+  if (a.at("contact") == "seed_table") {
     P.params.contact_law = ContactLaw::seed_table;
-  else
+  } else {
+    P.params.contact_law = ContactLaw::constant_stiffness;
     P.params.expected_speed = number(a, "contact");
+  }
   P.bed.preparation = parse_bed_preparation(a.at("prep"));
   P.seed = static_cast<std::uint64_t>(number(a, "seed"));
   P.checkpoint_minutes = 10.0;

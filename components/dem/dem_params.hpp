@@ -107,6 +107,15 @@ inline PairScale pair_scale(double mu, double mu_ref) {
 const char* to_string(ContactLaw law);
 ContactLaw parse_contact_law(const std::string& name);
 
+/// The DEM patch's default engine parameters: DemParams{} with the seed's contact (seed_table,
+/// Table 1 of the paper). DemParams{} itself keeps constant_stiffness, which the engine's own
+/// tests and the bed builder use (docs/dem.md "The default patch").
+inline DemParams seed_contact_params() {
+  DemParams p;
+  p.contact_law = ContactLaw::seed_table;
+  return p;
+}
+
 /// A DemParams (or BedSpec) field out of its range; `field` is its name there (e.g. "eps_n").
 struct DemParamError : std::invalid_argument {
   DemParamError(const std::string& field_name, const std::string& message)

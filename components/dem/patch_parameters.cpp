@@ -50,10 +50,11 @@ void declare_patch_parameters(ParameterSet& p) {
   p.real("mu_r", "1", text(d.mu_r), "Rolling friction coefficient.").at_least(0);
   p.real("mu_t", "1", text(d.mu_t), "Twisting friction coefficient.").at_least(0);
   p.real("beta", "1", text(d.beta), "Shape parameter (contact radius / R_r) of rolling and twisting.").above(0);
-  p.choice("contact_law", {"constant_stiffness", "seed_table"}, dem::to_string(d.contact_law),
-           "constant_stiffness: one k_n for every pair (expected_speed's overlap rule, or k_n). seed_table: k_n "
-           "proportional to the reduced mass and C_t = C_n, which reproduces the seed's Table 1 (C_n = C_t in "
-           "[9.78, 263] kg/s): one natural frequency for every pair, dt ~7 ms (docs/dem.md \"The seed's contact\").");
+  p.choice("contact_law", {"constant_stiffness", "seed_table"}, dem::to_string(P.params.contact_law),
+           "seed_table (the default patch's): k_n proportional to the reduced mass and C_t = C_n, which reproduces "
+           "the seed's Table 1 (C_n = C_t in [9.78, 263] kg/s): one natural frequency for every pair, dt ~7 ms "
+           "(docs/dem.md \"The seed's contact\"). constant_stiffness: one k_n for every pair (expected_speed's "
+           "overlap rule, or k_n), stiffer and 5-16x more steps; expected_speed and max_overlap apply to it only.");
   p.real("seed_damping_min", "kg/s", text(d.seed_damping_min, "kg/s"),
          "seed_table: C_n = C_t of two smallest grains (the table's lower end); sets the common natural frequency.")
       .above(0);

@@ -17,7 +17,7 @@
 namespace tidesurf::dem {
 
 struct PatchProtocol {
-  DemParams params;          ///< engine and contact parameters (box size, stiffness, ...)
+  DemParams params = seed_contact_params();  ///< engine and contact parameters; the seed's contact by default
   BedSpec bed;               ///< bed to build (cached by its parameters and seed)
   std::uint64_t seed = 1;    ///< bed seed
   double tilt_time = 4 * 3600.0;    ///< s, rotate g from the normal to its initial direction

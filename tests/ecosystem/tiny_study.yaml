@@ -14,6 +14,7 @@ components:
     box: 1.2 m
     tilt_time: 0.003 h
     settle_time: 0.003 h
+    contact_law: constant_stiffness
     expected_speed: 0.001 m/s
     record_interval: 120 s
     cache_dir: @WORK@/beds

@@ -24,7 +24,7 @@ std::string patch_scenario(const std::string& dir, const std::string& name, cons
                "time: {start: 0 s, stop: 0 s}\n"
                "components:\n"
                "  patch:\n    type: dem.patch\n    tape: " + dir + "/dyn/tape.bin\n    facet: -1\n"
-               "    particles: 60\n    box: 1.2 m\n    expected_speed: 0.001 m/s\n"
+               "    particles: 60\n    box: 1.2 m\n    contact_law: constant_stiffness\n    expected_speed: 0.001 m/s\n"
                "    tilt_time: " + tilt + "\n    settle_time: 0.003 h\n    record_interval: 60 s\n"
                "    checkpoint_minutes: " + checkpoint + "\n    cache_dir: " + dir + "/" + beds + "\n");
 }

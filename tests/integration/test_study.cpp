@@ -37,7 +37,7 @@ std::string study_yaml(const std::string& dir, const std::string& extra, bool sw
          "  spin:\n    type: spin.cvode\n    orientation: {earth_axis: x}\n"
          "  surface:\n    type: surface.acceleration\n"
          "  study:\n    type: study.resurfacing\n    particles: 50\n    box: 1.2 m\n"
-         "    tilt_time: 0.003 h\n    settle_time: 0.003 h\n    expected_speed: 0.001 m/s\n"
+         "    tilt_time: 0.003 h\n    settle_time: 0.003 h\n    contact_law: constant_stiffness\n    expected_speed: 0.001 m/s\n"
          "    mu_r: 0.02\n    mu_t: 0.02\n"
          "    record_interval: 120 s\n    bootstrap: 200\n    cache_dir: " + dir + "/beds\n" + extra +
          "  map:\n    type: output.vtk_surface\n"

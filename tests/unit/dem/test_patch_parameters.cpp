@@ -95,7 +95,8 @@ TEST(PatchParameters, DeclaredDefaultsAreTheStructDefaults) {
     if (spec.key == "preparation") {
       EXPECT_EQ(P.bed.preparation, b.preparation);
     } else if (spec.key == "contact_law") {
-      EXPECT_EQ(P.params.contact_law, d.contact_law);
+      EXPECT_EQ(P.params.contact_law, D.params.contact_law);
+      EXPECT_EQ(P.params.contact_law, dem::ContactLaw::seed_table) << "the default patch has the seed's contact";
     } else if (spec.key == "self_gravity") {
       EXPECT_EQ(P.self_gravity.mode, D.self_gravity.mode);
     } else if (spec.key == "cache_dir") {

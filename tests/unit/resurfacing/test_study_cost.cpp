@@ -29,6 +29,7 @@ dem::PatchProtocol hand_protocol() {
   P.bed.grain_density = 1.0 / (4.0 / 3.0 * M_PI * 1e-3);
   P.bed.stage_gravity = {1e-2, 1e-4};
   P.params.Lx = P.params.Ly = 2.0;
+  P.params.contact_law = dem::ContactLaw::constant_stiffness;  // k_n as given for every pair
   P.params.k_n = 50;
   P.params.steps_per_collision = 30;
   P.tilt_time = 100;
@@ -149,6 +150,7 @@ TEST(StudyCost, CountedStepsAreThoseOfARealPatch) {
   dem::PatchProtocol P;
   P.bed.count = 50;
   P.params.Lx = P.params.Ly = 1.2;
+  P.params.contact_law = dem::ContactLaw::constant_stiffness;
   P.params.expected_speed = 0.001;
   P.tilt_time = 10;
   P.settle_time = 7;

@@ -24,7 +24,7 @@ TEST(TiltedBedLibrary, PatchesOfOneKeyBuildOneTiltedBed) {
   declare_patch_parameters(set);
   const Parameters p = validate_parameters(
       set,
-      YAML::Load("particles: 50\nbox: 1.2 m\ntilt_time: 0.003 h\nsettle_time: 0.003 h\nexpected_speed: 0.001 m/s\n"
+      YAML::Load("particles: 50\nbox: 1.2 m\ntilt_time: 0.003 h\nsettle_time: 0.003 h\ncontact_law: constant_stiffness\nexpected_speed: 0.001 m/s\n"
                  "record_interval: 120 s\ntilt_reuse: 1 deg\ncache_dir: " + dir + "/beds\n"),
       "scenario.yaml", "components.study", ".", {});
   dem::PatchProtocol protocol = patch_protocol_from(p, dir);
