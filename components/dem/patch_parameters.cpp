@@ -91,6 +91,26 @@ void declare_patch_parameters(ParameterSet& p) {
          "speed long (bounds the travel a jump can miss).").above(0);
   p.real("freeze_depth", "m", text(P.freeze_depth, "m"), "Shortcut: freeze the grains whose centre lies deeper than this below the bed "
          "surface when the tilt starts (0: off).").at_least(0);
+  const dem::ActiveSet& a = P.active_set;
+  p.real("sleep_speed", "m/s", text(a.sleep_speed, "m/s"),
+         "Shortcut, NOT validated (on one near-failure bed it moved 30 grains where the full run moved 7: "
+         "docs/accuracy-vs-speed.md \"Near failure\"): the active set. A grain slower than this (translation and "
+         "R|w|) whose net acceleration |F/m + g| is below sleep_acceleration |g| at sleep_checks consecutive checks "
+         "sleeps: held fixed, its contacts kept; it wakes when the drive or an awake neighbour disturbs it "
+         "(0: off; docs/dem.md \"Active set\").")
+      .at_least(0);
+  p.real("sleep_acceleration", "1", text(a.sleep_acceleration),
+         "Active set: a grain at rest needs |F/m + g| below this fraction of |g|.")
+      .above(0);
+  p.real("wake_acceleration", "1", text(a.wake_acceleration),
+         "Active set: a sleeper wakes when |F/m + g(t)| exceeds this fraction of |g| (above sleep_acceleration).")
+      .above(0);
+  p.integer("sleep_checks", text(static_cast<double>(a.sleep_checks)),
+            "Active set: consecutive checks at rest before a grain sleeps.")
+      .range(1, 1e6);
+  p.integer("sleep_check_interval", text(static_cast<double>(a.check_interval)),
+            "Active set: steps between the rest checks (the touch wake is tested every step).")
+      .range(1, 1e6);
   p.choice("self_gravity", {"none", "slab", "direct"}, dem::to_string(P.self_gravity.mode),
            "Patch self-gravity beyond the tape's (which holds the layer's mean pull at the surface): slab = "
            "4 pi G sigma_above upward, direct = pairwise sum + far field (O(N^2), at each neighbour rebuild).");
@@ -145,6 +165,16 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
     p.fail("rest_acceleration", "rest_acceleration must be at most half of quiescent_skip (" +
                                     std::to_string(P.quiescent.wake_change) + ") when the skip is on");
   P.freeze_depth = p.real("freeze_depth");
+  P.active_set.sleep_speed = p.real("sleep_speed");
+  P.active_set.sleep_acceleration = p.real("sleep_acceleration");
+  P.active_set.wake_acceleration = p.real("wake_acceleration");
+  P.active_set.sleep_checks = p.integer("sleep_checks");
+  P.active_set.check_interval = p.integer("sleep_check_interval");
+  if (P.active_set.enabled() && !(P.active_set.wake_acceleration > P.active_set.sleep_acceleration))
+    p.fail("wake_acceleration", "wake_acceleration (" + std::to_string(P.active_set.wake_acceleration) +
+                                    ") must exceed sleep_acceleration (" +
+                                    std::to_string(P.active_set.sleep_acceleration) +
+                                    ") when the active set is on, or a grain would wake as soon as it slept");
   P.self_gravity.mode = dem::parse_self_gravity_mode(p.string("self_gravity"));
   try {
     dem::validate(P.params);

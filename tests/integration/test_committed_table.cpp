@@ -16,6 +16,7 @@
 #include "components/resurfacing/response_table.hpp"
 #include "components/resurfacing/resurfacing_study_component.hpp"
 #include "components/surface/tape_format.hpp"
+#include "framework/errors.hpp"
 #include "framework/json.hpp"
 #include "tests/integration/cli_helpers.hpp"
 
@@ -81,6 +82,13 @@ TEST(CommittedTable, StoredPatchesCarryTheKeyTheTableScenarioGivesThemAndAreSkip
                                                kScenario, "components.study", kSource + "/scenarios", {"type", "ports"});
   // The store belongs to the scenario's DEM parameters (it refuses other ones).
   EXPECT_NO_THROW(check_patch_store(kStore, dem_parameters(study), false));
+  // The active set off leaves its keys out of the digest (so the store above kept its digest
+  // when they were declared); on, it is another table's.
+  YAML::Node sleeping = YAML::Clone(table["components"]["study"]);
+  sleeping["sleep_speed"] = "1e-7 m/s";
+  const Parameters with_active_set = validate_parameters(ResurfacingStudy::info().parameters, sleeping, kScenario,
+                                                         "components.study", kSource + "/scenarios", {"type", "ports"});
+  EXPECT_THROW(check_patch_store(kStore, dem_parameters(with_active_set), false), RunError);
 
   const std::vector<Stored> patches = stored_patches(3);
   ASSERT_FALSE(patches.empty()) << "no committed patch under " << kStore;

@@ -52,6 +52,25 @@ TEST(PatchParameters, SeedTableAndCarvedBedAreParsed) {
   EXPECT_EQ(P.bed.pile.count, 5000u);
 }
 
+TEST(PatchParameters, TheActiveSetIsParsedAndItsHysteresisChecked) {
+  const dem::PatchProtocol off = protocol_of("{}");
+  EXPECT_FALSE(off.active_set.enabled()) << "the active set is a shortcut: off by default";
+  const dem::PatchProtocol P = protocol_of("sleep_speed: 1e-7 m/s\nsleep_acceleration: 5e-4\nwake_acceleration: 2e-3\n"
+                                           "sleep_checks: 5\nsleep_check_interval: 10\n");
+  EXPECT_TRUE(P.active_set.enabled());
+  EXPECT_DOUBLE_EQ(P.active_set.sleep_speed, 1e-7);
+  EXPECT_DOUBLE_EQ(P.active_set.sleep_acceleration, 5e-4);
+  EXPECT_DOUBLE_EQ(P.active_set.wake_acceleration, 2e-3);
+  EXPECT_EQ(P.active_set.sleep_checks, 5);
+  EXPECT_EQ(P.active_set.check_interval, 10);
+  const std::string what = refusal("sleep_speed: 1e-7 m/s\nsleep_acceleration: 5e-3\nwake_acceleration: 2e-3\n");
+  EXPECT_NE(what.find("scenario.yaml:3"), std::string::npos) << what;
+  EXPECT_NE(what.find("wake_acceleration"), std::string::npos) << what;
+  EXPECT_NE(what.find("must exceed sleep_acceleration"), std::string::npos) << what;
+  // Off, the thresholds are not checked against each other (nothing reads them).
+  EXPECT_EQ(refusal("sleep_acceleration: 5e-3\nwake_acceleration: 2e-3\n"), "");
+}
+
 TEST(PatchParameters, DeclaredDefaultsAreTheStructDefaults) {
   // Every declared key, read at its default, against the engine's struct default (the one place
   // the defaults are written). A key added to the declaration without a row here fails.
@@ -87,6 +106,13 @@ TEST(PatchParameters, DeclaredDefaultsAreTheStructDefaults) {
       {"rest_speed", {P.quiescent.rest_speed, D.quiescent.rest_speed}},
       {"rest_acceleration", {P.quiescent.rest_acceleration, D.quiescent.rest_acceleration}},
       {"skip_displacement", {P.quiescent.skip_displacement, D.quiescent.skip_displacement}},
+      // the active set (ActiveSet, off by default)
+      {"sleep_speed", {P.active_set.sleep_speed, D.active_set.sleep_speed}},
+      {"sleep_acceleration", {P.active_set.sleep_acceleration, D.active_set.sleep_acceleration}},
+      {"wake_acceleration", {P.active_set.wake_acceleration, D.active_set.wake_acceleration}},
+      {"sleep_checks", {static_cast<double>(P.active_set.sleep_checks), static_cast<double>(D.active_set.sleep_checks)}},
+      {"sleep_check_interval",
+       {static_cast<double>(P.active_set.check_interval), static_cast<double>(D.active_set.check_interval)}},
       // the unit (PatchUnitSpec)
       {"top_layer", {p.real("top_layer"), u.top_layer_factor}},
       {"snapshot_interval", {p.real("snapshot_interval"), u.snapshot_interval}},
