@@ -26,10 +26,11 @@ def title(array):
 class View:
     """One standard view: `path` (a .vtp, or a .pvd time series), a cell or point `array`."""
 
-    def __init__(self, name, path, array, association, diverging=False):
+    def __init__(self, name, path, array, association, diverging=False, bar_title=None, fixed_range=None):
         self.name, self.path, self.array, self.association = name, path, array, association
         self.diverging = diverging  # signed quantity: a map centred on zero
-        self.title = title(array)
+        self.title = bar_title or title(array)
+        self.fixed_range = fixed_range  # (lo, hi) whatever the data: a probability's 0 .. 100 %
         self.series = path.endswith(".pvd")
 
     def __repr__(self):
@@ -75,7 +76,8 @@ def find_views(run_dir):
                 case_surface = candidate
                 break
         views.append(View("probability of >= 3 % resurfacing over orientations", top_surface,
-                          "probability_ge3_pct", "CELLS"))
+                          "probability_ge3_pct", "CELLS", bar_title="probability of >= 3 % resurfacing (%)",
+                          fixed_range=(0.0, 100.0)))
     if case_surface and os.path.isfile(case_surface):
         views.append(View("slope change", case_surface, "max_slope_change_deg", "CELLS", diverging=True))
         views.append(View("expected resurfacing", case_surface, "expected_resurfacing_pct", "CELLS"))

@@ -2,7 +2,10 @@
 series and particle snapshots is run, tidesurf_views.find_views lists its standard views, and
 each is opened with VTK's own Python reader (python3-vtk9; pvpython is not installable beside
 libvtk9-dev): the file reads, the array is there with the right association and finite values,
-the colour-bar title carries the unit, a series has increasing time steps.
+the colour-bar title carries the unit, a series has increasing time steps. Every .vtp of the
+run stores its arrays inline: an <AppendedData> section is unreadable by VTK 9.1-9.2 (so
+Debian's ParaView 5.11) with bookworm's expat 2.5.0-1+deb12u2 and later. inline_vtp.py, which
+rewrites older files, is checked on a file VTK writes in the appended layout: same values.
 
     python3 tests/ecosystem/paraview_views.py SOURCE_DIR TIDESURF_BINARY WORK_DIR
 Exit 77 (skipped) without VTK's Python module.
@@ -88,6 +91,46 @@ if change:
     a = read_vtp(change[0].path).GetCellData().GetArray("max_slope_change_deg")
     lo, hi = a.GetRange()
     check(lo < 0 < hi, "slope change spans %.3g .. %.3g deg (both signs)" % (lo, hi))
+# The inline layout (examples/README.md, ParaView): no .vtp of the run has an appended section.
+vtps = [os.path.join(d, f) for d, _, fs in os.walk(run_dir) for f in fs if f.endswith(".vtp")]
+appended = [p for p in vtps if "<AppendedData" in open(p, encoding="ascii", errors="replace").read()]
+check(len(vtps) > 0 and not appended, "%d .vtp files, none with an <AppendedData> section%s" %
+      (len(vtps), "" if not appended else " (these have one: %s)" % ", ".join(appended[:3])))
+
+# inline_vtp.py on a file in the old layout (VTK's appended, base64, zlib): the same values back.
+import inline_vtp  # noqa: E402
+old = os.path.join(work, "appended.vtp")
+writer = vtk.vtkXMLPolyDataWriter()
+writer.SetInputData(read_vtp(change[0].path) if change else read_vtp(vtps[0]))
+writer.SetFileName(old)
+writer.SetDataModeToAppended()
+writer.SetCompressorTypeToZLib()
+writer.Write()
+with open(old, encoding="ascii") as f:
+    text = f.read()
+new = os.path.join(work, "inline.vtp")
+with open(new, "w", encoding="ascii") as f:
+    f.write(inline_vtp.inline(text))
+a, b = read_vtp(old), read_vtp(new)
+
+
+def values(data, name):
+    array = data.GetCellData().GetArray(name)
+    return None if array is None else [array.GetValue(i) for i in
+                                       range(array.GetNumberOfTuples() * array.GetNumberOfComponents())]
+
+
+same = "<AppendedData" in text and b.GetNumberOfCells() == a.GetNumberOfCells() > 0
+same = same and a.GetPoints().GetNumberOfPoints() == b.GetPoints().GetNumberOfPoints()
+same = same and all(a.GetPoints().GetPoint(i) == b.GetPoints().GetPoint(i) for i in range(a.GetNumberOfPoints()))
+names = [a.GetCellData().GetArrayName(i) for i in range(a.GetCellData().GetNumberOfArrays())]
+for name in names:  # NaN (a facet without an estimate) compares by repr
+    same = same and [repr(x) for x in values(a, name)] == [repr(x) for x in (values(b, name) or [])]
+check(same and "<AppendedData" not in open(new, encoding="ascii").read(),
+      "inline_vtp.py: %d cells, %d cell arrays, points identical after moving the appended data inline" %
+      (a.GetNumberOfCells(), len(names)))
+check(inline_vtp.inline(inline_vtp.inline(text)) is None, "inline_vtp.py leaves an inline file alone")
+
 check(tidesurf_views.title("max_slope_change_deg") == "max slope change (deg)", "title() of max_slope_change_deg")
 check(tidesurf_views.title("potential_m2ps2") == "potential (m^2/s^2)", "title() picks the longest unit suffix")
 
