@@ -68,8 +68,8 @@ void write_particles_vtp(const std::string& path, const dem::DemSystem& s, const
   vtkNew<vtkXMLPolyDataWriter> w;
   w->SetFileName(path.c_str());
   w->SetInputData(poly);
-  // Inline base64, not an appended section: the appended layout is unreadable by VTK 9.1-9.2 (so
-  // ParaView 5.11) with Debian's expat from 2.5.0-1+deb12u2 on (examples/README.md, ParaView).
+  // Inline base64, not an appended section: Debian's ParaView 5.11 (VTK 9.2) cannot read that with
+  // bookworm's expat 2.5.0-1+deb12u2 (examples/README.md, ParaView).
   w->SetDataModeToBinary();
   w->SetCompressorTypeToZLib();
   if (w->Write() != 1) throw std::runtime_error("VTK could not write " + path);

@@ -45,8 +45,8 @@ void write_surface_vtp(const std::string& path, const BodyModel& body, const std
   vtkNew<vtkXMLPolyDataWriter> writer;
   writer->SetFileName(tmp.c_str());
   writer->SetInputData(poly);
-  // Inline base64, not an appended section: the appended layout is unreadable by VTK 9.1-9.2 (so
-  // ParaView 5.11) with Debian's expat from 2.5.0-1+deb12u2 on (examples/README.md, ParaView).
+  // Inline base64, not an appended section: Debian's ParaView 5.11 (VTK 9.2) cannot read that with
+  // bookworm's expat 2.5.0-1+deb12u2 (examples/README.md, ParaView).
   writer->SetDataModeToBinary();
   writer->SetCompressorTypeToZLib();
   if (writer->Write() != 1 || writer->GetErrorCode() != 0) {

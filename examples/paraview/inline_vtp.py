@@ -4,13 +4,14 @@ that Debian's ParaView 5.11 can open them.
     python3 examples/paraview/inline_vtp.py RUN_DIR [RUN_DIR ...]
 
 Older tidesurf builds wrote the arrays of each .vtp into one base64 <AppendedData> section at
-the end. VTK 9.1-9.2 (ParaView 5.11) cannot read that section with Debian's expat from
-2.5.0-1+deb12u2 on (its reparse-deferral security fix, CVE-2023-52425): "Error parsing XML
-in stream ... not well-formed (invalid token)". Current builds write each array inline
-(format="binary"). In a base64 appended section every array's bytes are encoded separately,
-header and (compressed) blocks alike, exactly as an inline array's text is, so an array's
-slice of the section, from its offset to the next one, is its inline text: the rewrite moves
-the slices and touches no value. Plain Python, no VTK; files already inline are left alone.
+the end. Debian bookworm's ParaView 5.11 (VTK 9.2) cannot read that section with bookworm's
+expat 2.5.0-1+deb12u2 (its reparse-deferral fix for CVE-2023-52425): "Error parsing XML in
+stream ... not well-formed (invalid token)"; Debian's VTK 9.1 reads it. Current builds
+write each array inline (format="binary"). In a base64 appended section every array's bytes
+are encoded separately, header and (compressed) blocks alike, exactly as an inline array's
+text is, so an array's slice of the section, from its offset to the next one, is its inline
+text: the rewrite moves the slices and touches no value. Plain Python, no VTK; files already
+inline are left alone.
 """
 import os
 import re

@@ -12,7 +12,8 @@ expected-resurfacing map, across a sweep the probability of >= 3 % resurfacing o
 orientations, the slope-variation series (slopes.pvd) and a patch's grains over time
 (particles.pvd), each with its unit in the colour-bar title. A series gets one colour range over
 all its steps and a PNG of its first and last step; in the GUI it plays (the animation follows
-the data's time steps). In the GUI, run it from View > Python Shell (`exec(open(...).read())`) to keep the views.
+the data's time steps). In the GUI, run it from View > Python Shell (`exec(open(...).read())`)
+to keep the views.
 """
 import os
 import sys
@@ -81,7 +82,7 @@ def build(spec):
     bar.ScalarBarLength = 0.5
     bar.TitleFontSize = 20
     bar.LabelFontSize = 16
-    bar.RangeLabelFormat = "%-#.3g"
+    bar.RangeLabelFormat = "%-.3g"
     display.SetScalarBarVisibility(view, True)
     if spec.series:  # the step's time in the corner
         Show(AnnotateTime(Format="t = {time:.0f} s"), view)

@@ -3,8 +3,8 @@ series and particle snapshots is run, tidesurf_views.find_views lists its standa
 each is opened with VTK's own Python reader (python3-vtk9; pvpython is not installable beside
 libvtk9-dev): the file reads, the array is there with the right association and finite values,
 the colour-bar title carries the unit, a series has increasing time steps. Every .vtp of the
-run stores its arrays inline: an <AppendedData> section is unreadable by VTK 9.1-9.2 (so
-Debian's ParaView 5.11) with bookworm's expat 2.5.0-1+deb12u2 and later. inline_vtp.py, which
+run stores its arrays inline: Debian's ParaView 5.11 (VTK 9.2) cannot read an <AppendedData>
+section with bookworm's expat 2.5.0-1+deb12u2. inline_vtp.py, which
 rewrites older files, is checked on a file VTK writes in the appended layout: same values.
 
     python3 tests/ecosystem/paraview_views.py SOURCE_DIR TIDESURF_BINARY WORK_DIR
