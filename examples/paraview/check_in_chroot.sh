@@ -13,11 +13,12 @@
 # Environment: CHROOT (default /work/chroot-pv), made with debootstrap when it lacks pvpython;
 # MIRROR (default: the first Debian URI of this host's apt sources); SUITE (default bookworm);
 # CPU (default 1: the CPU the check is pinned to, at nice 10, to leave the others alone).
-# Offscreen route: `pvpython --force-offscreen-rendering` first; if it fails, `xvfb-run -a pvpython`.
+# Offscreen route: `pvpython --force-offscreen-rendering` first; if it fails, `xvfb-run -a pvpython`
+# (with Xvfb's -noreset, see below).
 set -euo pipefail
 
 if [ $# -lt 2 ]; then
-  sed -n '2,16p' "$0" | sed 's/^# \{0,1\}//'
+  sed -n '2,17p' "$0" | sed 's/^# \{0,1\}//'
   exit 2
 fi
 [ "$(id -u)" = 0 ] || { echo "check_in_chroot.sh: needs root (debootstrap, chroot, mount)" >&2; exit 2; }
@@ -30,6 +31,13 @@ suite=${SUITE:-bookworm}
 cpu=${CPU:-1}
 for run in "${runs[@]}"; do
   [ -d "$run" ] || { echo "check_in_chroot.sh: not a run folder: $run" >&2; exit 2; }
+  appended=$( (grep -l -s '<AppendedData' -r --include='*.vtp' "$run" || true) | wc -l)
+  if [ "$appended" -gt 0 ]; then  # written by a tidesurf build from before the inline layout
+    echo "check_in_chroot.sh: $run has $appended .vtp file(s) with an <AppendedData> section, which" >&2
+    echo "  ParaView 5.11 cannot read with bookworm's expat (examples/README.md); rewrite a copy with" >&2
+    echo "  python3 examples/paraview/inline_vtp.py COPY" >&2
+    exit 2
+  fi
 done
 mkdir -p "$png_dir"
 png_dir=$(cd "$png_dir" && pwd)
@@ -85,7 +93,7 @@ bind "$png_dir" "$chroot_dir/mnt/tidesurf/png"
 echo "== $(chroot "$chroot_dir" pvpython --version 2>&1 | tail -n1)"
 
 # pvpython inside the root, with the offscreen route that works: a probe renders one view with
-# --force-offscreen-rendering (Debian's 5.11 has no EGL/OSMesa: it crashes without a display),
+# --force-offscreen-rendering (Debian's 5.11 opens even that window through X: it crashes without a display),
 # else under xvfb-run. -noreset: Xvfb otherwise resets when its first client (hwloc's probe of
 # the display, under ParaView's MPI) disconnects, and VTK's connection a moment later fails
 # ("bad X server connection").
@@ -112,14 +120,6 @@ k=0
 for run in "${runs[@]}"; do
   name=$(basename "$(cd "$run" && pwd)")
   inside=/mnt/tidesurf/run$k
-  appended=$( (grep -l -s '<AppendedData' -r --include='*.vtp' "$run" || true) | wc -l)
-  if [ "$appended" -gt 0 ]; then  # written by a tidesurf build from before the inline layout
-    echo "FAIL: $run has $appended .vtp file(s) with an <AppendedData> section, which ParaView 5.11 cannot"
-    echo "      read with bookworm's expat; rewrite a copy: python3 examples/paraview/inline_vtp.py COPY"
-    status=1
-    k=$((k + 1))
-    continue
-  fi
   bind "$(cd "$run" && pwd)" "$chroot_dir$inside" ro
   mkdir -p "$png_dir/$name"
   out=/mnt/tidesurf/png/$name
