@@ -92,24 +92,52 @@ target_link_libraries(tidesurf_framework PUBLIC Eigen3::Eigen yaml-cpp OpenMP::O
                       PRIVATE tidesurf_warnings ${ERFA_LIBRARY})
 
 # ---- components: one OBJECT library per family, so static registration survives linking ----
-set(TIDESURF_FAMILIES ephemeris body gravity spin surface dem resurfacing output)
+# The family graph: the families each one may include and links (PUBLIC, for their usage
+# requirements). It has no cycle. The test `family_includes` (tests/build/) fails when a
+# family includes a header of a family outside its closure here.
+set(TIDESURF_FAMILIES ephemeris body gravity spin surface dem output resurfacing)
+set(TIDESURF_FAMILY_DEPS_ephemeris "")
+set(TIDESURF_FAMILY_DEPS_body "")
+set(TIDESURF_FAMILY_DEPS_gravity body)
+set(TIDESURF_FAMILY_DEPS_spin body)
+set(TIDESURF_FAMILY_DEPS_surface body)
+set(TIDESURF_FAMILY_DEPS_dem surface)
+set(TIDESURF_FAMILY_DEPS_output body surface)
+set(TIDESURF_FAMILY_DEPS_resurfacing body dem output surface)
+
+# The families `out` needs to link: the given ones and everything they depend on.
+function(tidesurf_family_closure out)
+  set(result "")
+  set(todo ${ARGN})
+  while(todo)
+    list(POP_FRONT todo f)
+    if(NOT f IN_LIST result)
+      list(APPEND result ${f})
+      list(APPEND todo ${TIDESURF_FAMILY_DEPS_${f}})
+    endif()
+  endwhile()
+  set(${out} ${result} PARENT_SCOPE)
+endfunction()
+
 set(TIDESURF_COMPONENT_LIBS "")
 foreach(family IN LISTS TIDESURF_FAMILIES)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/components/${family}/*.cpp)
-  if(_src)
-    add_library(tidesurf_${family} OBJECT ${_src})
-    tidesurf_library_code(tidesurf_${family})
-    target_link_libraries(tidesurf_${family} PUBLIC tidesurf_framework SUNDIALS::cvode
-                          ${VTK_LIBRARIES} ZLIB::ZLIB PRIVATE tidesurf_warnings)
-    # CGAL only where it is used (no CGAL header is included elsewhere): CGAL::CGAL adds
-    # -frounding-math to every source that links it, which stops optimisations that assume
-    # round-to-nearest and made the DEM's force loop ~1.4x slower (measured 12-14: 8.9 against
-    # 12.8 M particle-steps/s, same bits). The rounding mode at run time is the default either way.
-    if(family STREQUAL "body" OR family STREQUAL "surface")
-      target_link_libraries(tidesurf_${family} PUBLIC CGAL::CGAL)
-    endif()
-    list(APPEND TIDESURF_COMPONENT_LIBS tidesurf_${family})
+  add_library(tidesurf_${family} OBJECT ${_src})
+  tidesurf_library_code(tidesurf_${family})
+  target_link_libraries(tidesurf_${family} PUBLIC tidesurf_framework SUNDIALS::cvode
+                        ${VTK_LIBRARIES} ZLIB::ZLIB PRIVATE tidesurf_warnings)
+  foreach(dep IN LISTS TIDESURF_FAMILY_DEPS_${family})
+    target_link_libraries(tidesurf_${family} PUBLIC tidesurf_${dep})
+  endforeach()
+  # CGAL only where it is used, and PRIVATE (no CGAL header is in a family's headers):
+  # CGAL::CGAL adds -frounding-math to every source that links it, which stops optimisations
+  # that assume round-to-nearest and made the DEM's force loop ~1.4x slower (measured 12-14:
+  # 8.9 against 12.8 M particle-steps/s, same bits). dem reaches body through surface, so a
+  # PUBLIC CGAL would bring the flag back. The rounding mode at run time is the default either way.
+  if(family STREQUAL "body" OR family STREQUAL "surface")
+    target_link_libraries(tidesurf_${family} PRIVATE CGAL::CGAL)
   endif()
+  list(APPEND TIDESURF_COMPONENT_LIBS tidesurf_${family})
 endforeach()
 # Object files of OBJECT libraries reach only targets that link them directly (not through an
 # INTERFACE library), so executables link ${TIDESURF_COMPONENT_LIBS} themselves.

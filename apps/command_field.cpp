@@ -7,6 +7,7 @@
 
 #include "apps/cli.hpp"
 #include "components/body/body_channels.hpp"
+#include "components/gravity/gravity_channels.hpp"
 #include "framework/runner.hpp"
 
 namespace tidesurf::cli {

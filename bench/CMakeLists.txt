@@ -7,10 +7,14 @@ foreach(src IN LISTS _benches)
   vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
 endforeach()
 
-# Measurement tools built as targets (not Google Benchmark programs): each folder's tool.
-add_executable(failure_angle failure_angle/failure_angle.cpp)
-target_link_libraries(failure_angle PRIVATE ${TIDESURF_COMPONENT_LIBS} tidesurf_framework)
-vtk_module_autoinit(TARGETS failure_angle MODULES ${VTK_LIBRARIES})
-add_executable(patch_validation validation/patch_validation.cpp)
-target_link_libraries(patch_validation PRIVATE ${TIDESURF_COMPONENT_LIBS} tidesurf_framework)
-vtk_module_autoinit(TARGETS patch_validation MODULES ${VTK_LIBRARIES})
+# Measurement tools built as targets (not Google Benchmark programs), so the scripts that run
+# them build these targets (`cmake --build build/release --target NAME`) instead of keeping
+# their own source lists: a tool is built with the project's flags and a half-edited family
+# outside the tool's closure cannot break it.
+foreach(tool failure_angle/failure_angle validation/patch_validation shortcuts/shortcut_error
+             dem_vs_lammps/dem_tools dem_vs_lammps/friction_angle)
+  get_filename_component(name ${tool} NAME)
+  add_executable(${name} ${tool}.cpp)
+  target_link_libraries(${name} PRIVATE ${TIDESURF_COMPONENT_LIBS} tidesurf_framework)
+  vtk_module_autoinit(TARGETS ${name} MODULES ${VTK_LIBRARIES})
+endforeach()

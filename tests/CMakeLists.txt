@@ -5,17 +5,10 @@ include(GoogleTest)
 set(TIDESURF_TEST_DEFS TIDESURF_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data"
     TIDESURF_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 
-# Which component families each unit-test folder links (a family's tests build without the
-# others, so one half-finished family never blocks another's tests).
-set(TIDESURF_TEST_LINKS_framework "")
-set(TIDESURF_TEST_LINKS_ephemeris ephemeris)
-set(TIDESURF_TEST_LINKS_body body)
-set(TIDESURF_TEST_LINKS_gravity body gravity)
-set(TIDESURF_TEST_LINKS_spin spin)
-set(TIDESURF_TEST_LINKS_dem dem surface resurfacing output body)  # resurfacing holds the study (figures, surface files)
-set(TIDESURF_TEST_LINKS_surface body gravity surface)
-set(TIDESURF_TEST_LINKS_output body gravity ephemeris spin surface output)  # a small real run feeds the writers
-
+# A unit-test folder named after a family links that family's closure in the family graph
+# (CMakeLists.txt), so its tests build without the families it does not depend on; a folder
+# whose tests run scenarios through the registry (they include framework/runner.hpp or
+# scenario.hpp) and integration link every family; framework links none.
 file(GLOB _dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/unit/* ${CMAKE_CURRENT_SOURCE_DIR}/integration)
 foreach(dir IN LISTS _dirs)
   if(NOT IS_DIRECTORY ${dir})
@@ -27,15 +20,22 @@ foreach(dir IN LISTS _dirs)
     continue()
   endif()
   add_executable(test_${name} ${_src})
-  if(DEFINED TIDESURF_TEST_LINKS_${name})
+  set(_runs_scenarios FALSE)
+  foreach(f IN LISTS _src)
+    file(STRINGS ${f} _hit REGEX "#include \"framework/(runner|scenario)\\.hpp\"")
+    if(_hit)
+      set(_runs_scenarios TRUE)
+    endif()
+  endforeach()
+  if(name STREQUAL "framework")
+    set(_links tidesurf_framework)  # its tests bring their own toy components
+  elseif(name IN_LIST TIDESURF_FAMILIES AND NOT _runs_scenarios)
+    tidesurf_family_closure(_families ${name})
     set(_links tidesurf_framework)
-    foreach(f IN LISTS TIDESURF_TEST_LINKS_${name})
-      if(TARGET tidesurf_${f})
-        list(APPEND _links tidesurf_${f})
-      endif()
+    foreach(f IN LISTS _families)
+      list(APPEND _links tidesurf_${f})
     endforeach()
   else()
-    # Families not listed above (surface, output, integration, ...) get everything.
     set(_links ${TIDESURF_COMPONENT_LIBS} tidesurf_framework)
     add_dependencies(test_${name} tidesurf)
     target_compile_definitions(test_${name} PRIVATE TIDESURF_BINARY="$<TARGET_FILE:tidesurf>")
@@ -46,6 +46,16 @@ foreach(dir IN LISTS _dirs)
   vtk_module_autoinit(TARGETS test_${name} MODULES ${VTK_LIBRARIES})
   gtest_discover_tests(test_${name} DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT "TIDESURF_QUIET=1")
 endforeach()
+
+# The family graph holds: no family includes a header of one it does not link.
+set(_graph "")
+foreach(f IN LISTS TIDESURF_FAMILIES)
+  string(REPLACE ";" "," _deps "${TIDESURF_FAMILY_DEPS_${f}}")
+  list(APPEND _graph "${f}=${_deps}")
+endforeach()
+add_test(NAME family_includes
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} "-DGRAPH=${_graph}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/build/check_family_includes.cmake)
 
 # Checks of examples/, the Python module and the installed package (shell and Python drivers).
 add_subdirectory(ecosystem)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Side-by-side throughput of tidesurf's DEM and LAMMPS 'pair_style granular' on the same
 # settled bed, 1 and 2 cores, runs alternated, best of 3.
-# usage: [ARCH="-march=..."] [CORES="1 2"] [ORDER=as-is] bench/dem_vs_lammps/run.sh [BED.bin] [STEPS]
+# usage: [BUILD=build/release] [CORES="1 2"] [ORDER=as-is] bench/dem_vs_lammps/run.sh [BED.bin] [STEPS]
 #   BED.bin defaults to build/dem_bench_bed.bin (made by bench_dem on first use). Use a poured
 #   bed (one dem.patch built: out/bed_cache/bed_<key>.bed) for numbers that hold for real runs:
 #   the documented bench bed is 9 identical tiles, whose repetition the branch predictor
@@ -16,14 +16,11 @@ work=${WORK:-$root/build/dem_vs_lammps}
 mkdir -p "$work"
 command -v lmp >/dev/null || { echo "lmp not found: apt-get install -y --no-install-recommends lammps"; exit 1; }
 
-# The engine's own sources only (the framework component files beside them need VTK etc.).
-srcs=$(printf "$root/components/dem/%s " dem_params.cpp dem_system.cpp dem_shortcuts.cpp \
-       dem_io.cpp neighbor_list.cpp bed_builder.cpp rubble_pile.cpp self_gravity.cpp thread_tuner.cpp)
-srcs="$srcs $root/framework/json.cpp $root/framework/errors.cpp"
-# The flags of the CMake build (TIDESURF_NATIVE); ARCH="" gives the generic x86-64 baseline.
-arch=${ARCH--march=native -ffp-contract=off}
-g++ -O3 $arch -fno-math-errno -DNDEBUG -std=c++17 -fopenmp -I"$root" -I/usr/include/eigen3 \
-    "$here/dem_tools.cpp" $srcs -lz -o "$work/dem_tools"
+# The tool is a CMake target with the build's flags: BUILD=<folder> picks the build (one
+# configured with -DTIDESURF_NATIVE=OFF gives the generic x86-64 baseline).
+build=${BUILD:-$root/build/release}
+cmake --build "$build" --target dem_tools
+cp "$build/bench/dem_tools" "$work/dem_tools"
 "$work/dem_tools" export "$bed" "$work/bed.data" > "$work/constants.sh"
 # shellcheck disable=SC1091
 source "$work/constants.sh"

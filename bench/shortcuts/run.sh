@@ -21,11 +21,10 @@ variants=("$@")
 slopes=(${SLOPES:-36 38 40.5})
 rise="${RISE:-1.5}"
 seeds=(${SEEDS:-1})
-mkdir -p "$out" "$here/build"
-tool="$here/build/shortcut_error"
-( cd "$here" && g++ -O3 -fno-math-errno -DNDEBUG -std=c++17 -fopenmp -I. -I/usr/include/eigen3 bench/shortcuts/shortcut_error.cpp \
-    components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,rubble_pile,patch_protocol,self_gravity,thread_tuner}.cpp \
-    framework/digest.cpp framework/json.cpp framework/errors.cpp -lz -o "$tool" )
+mkdir -p "$out"
+build="${BUILD:-$here/build/release}"
+cmake --build "$build" --target shortcut_error
+tool="$build/bench/shortcut_error"
 csv="$out/synthetic.csv"
 # shortcut_error's row has 8 more columns since the stiffness study (bench/shortcuts/stiffness.sh);
 # they come last, so a synthetic.csv begun with the older 11-column header still reads in table.py.

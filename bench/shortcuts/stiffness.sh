@@ -43,18 +43,16 @@ runs=(${RUNS:-$default_runs})
 rise="${RISE:-1.5}"
 export TILT_HOURS="${TILT_HOURS:-1}" SETTLE_HOURS="${SETTLE_HOURS:-0.5}"
 export OMP_NUM_THREADS=1 OMP_WAIT_POLICY=passive
-mkdir -p "$out/logs" "$out/bed_cache" "$here/build"
-tool="$here/build/shortcut_error"
-# The engine from the last commit, not the working tree: other people edit components/ while
-# this runs for an hour or more, and a half-edited file must not end up in some rows and not
-# in others. The commit goes to the log.
-src="$(mktemp -d)"
-trap 'rm -rf "$src"' EXIT
-git -C "$here" archive HEAD components/dem framework | tar -x -C "$src"
-echo "compiling $tool (one job) with components/dem and framework of commit $(git -C "$here" rev-parse --short HEAD)" >&2
-g++ -O3 -fno-math-errno -DNDEBUG -std=c++17 -fopenmp -I"$src" -I/usr/include/eigen3 "$here/bench/shortcuts/shortcut_error.cpp" \
-    "$src"/components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,rubble_pile,patch_protocol,self_gravity,thread_tuner}.cpp \
-    "$src"/framework/{digest,json,errors}.cpp -lz -o "$tool"
+mkdir -p "$out/logs" "$out/bed_cache"
+# One copy of the tool for the whole run, named by the revision it was built from: the build
+# folder may be rebuilt from edited sources while this runs for an hour or more, and every row
+# must come from one engine. The revision goes to the log ("-dirty": uncommitted changes).
+build="${BUILD:-$here/build/release}"
+cmake --build "$build" --target shortcut_error
+rev="$(git -C "$here" describe --always --dirty --abbrev=7 --exclude='*')"
+tool="$out/shortcut_error.$rev"
+cp "$build/bench/shortcut_error" "$tool"
+echo "shortcut_error of $rev (build $build)" >&2
 csv="$out/stiffness.csv"
 [ -f "$csv" ] || echo "case,variant,seed,initial_slope_deg,slope_rise_deg,moved,max_displacement_m,steps,skipped_s,frozen,wall_s,expected_speed_m_s,tilt_h,settle_h,dt_s,k_n,prep_wall_s,bed_steps,encounter_steps" > "$csv"
 # The soft beds of bench/shortcuts/run.sh, if it ran: files are named by the key of everything

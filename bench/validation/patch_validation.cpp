@@ -27,7 +27,7 @@
 
 #include "bench/bench_args.hpp"
 #include "components/dem/patch_protocol.hpp"
-#include "components/resurfacing/resurfaced_area.hpp"
+#include "components/dem/resurfaced_area.hpp"
 #include "framework/angles.hpp"
 
 using namespace tidesurf;

@@ -19,7 +19,7 @@
 #include <tuple>
 #include <utility>
 
-#include "components/resurfacing/resurfaced_area.hpp"
+#include "components/dem/resurfaced_area.hpp"
 #include "framework/digest.hpp"
 #include "framework/json.hpp"
 #include "framework/pvd.hpp"

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "components/body/body_channels.hpp"
+#include "components/surface/surface_channels.hpp"
 #include "framework/component.hpp"
 
 namespace tidesurf {

@@ -1,4 +1,4 @@
-#include "components/resurfacing/resurfaced_area.hpp"
+#include "components/dem/resurfaced_area.hpp"
 
 #include <algorithm>
 #include <cmath>
