@@ -5,7 +5,7 @@
 #     near failure (39.5-40.5 deg) 0.006 m/s moved 0 grains where 0.02 m/s moved 0, 0, 2 and
 #     4: a comparison of beds that barely move, which does not validate it (issue 15 item 4
 #     measures it on beds that move grains, bench/validation); 0.002 m/s (this scenario's value until 12-17, 10 times cheaper than 0.02) moved
-#     fewer grains than the stiff contact on some beds and more on others (docs/dem.md
+#     fewer grains than the stiff contact on some beds and more on others (docs/notes/dem-measurements.md
 #     "Contact stiffness"). The default patch, apophis_patch_full.yaml,
 #     has the seed's own contact (seed_table, dt 7.2 ms: 5 times fewer steps than this one).
 #     Measured on 12-17 (two cores, engine of f9486de): bed 6.6 min, tilt and settle ~61 min,

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Does the soft contact of the reduced scenarios (expected_speed 0.002 m/s) change the moved
 # count against a stiffer one (0.006, and 0.02 m/s, the patch's default contact until 12-20)?
-# docs/dem.md "Contact stiffness" has the results and what they say.
+# docs/notes/dem-measurements.md "Contact stiffness" has the results and what they say.
 #
 #   bench/shortcuts/stiffness.sh [OUT_DIR=out/stiffness]
 #
@@ -14,7 +14,7 @@
 # does not depend on it (checked: runs without the skip, some stopped early, see below).
 #
 # Env: RUNS, the run list, one "variant:speed:slope:seed[:encounter_hours]" entry each, run in
-# this order. The default is what docs/dem.md "Contact stiffness" reports, cheapest first:
+# this order. The default is what docs/notes/dem-measurements.md "Contact stiffness" reports, cheapest first:
 # skip_fine at 0.002 and 0.006 m/s on 38 deg seeds 1-3, 30 deg and 40.5 deg seed 1; the soft
 # full-encounter check at 38 deg; a soft slope scan (41-44 deg seed 1) for the failure angle at
 # this preparation; the soft full check at 40.5 deg; skip_fine at 0.02 m/s on 38, 30 and
