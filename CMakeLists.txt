@@ -93,7 +93,7 @@ target_link_libraries(tidesurf_framework PUBLIC Eigen3::Eigen yaml-cpp OpenMP::O
 
 # ---- components: one OBJECT library per family, so static registration survives linking ----
 # The family graph: the families each one may include and links (PUBLIC, for their usage
-# requirements). It has no cycle. The test `family_includes` (tests/build/) fails when a
+# requirements). It has no cycle. The test `family_includes` (tests/family_graph/) fails when a
 # family includes a header of a family outside its closure here.
 set(TIDESURF_FAMILIES ephemeris body gravity spin surface dem output resurfacing)
 set(TIDESURF_FAMILY_DEPS_ephemeris "")

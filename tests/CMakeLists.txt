@@ -55,7 +55,7 @@ foreach(f IN LISTS TIDESURF_FAMILIES)
 endforeach()
 add_test(NAME family_includes
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} "-DGRAPH=${_graph}"
-                 -P ${CMAKE_CURRENT_SOURCE_DIR}/build/check_family_includes.cmake)
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/family_graph/check_family_includes.cmake)
 
 # Checks of examples/, the Python module and the installed package (shell and Python drivers).
 add_subdirectory(ecosystem)
