@@ -51,7 +51,7 @@ endforeach()
 set(_graph "")
 foreach(f IN LISTS TIDESURF_FAMILIES)
   string(REPLACE ";" "," _deps "${TIDESURF_FAMILY_DEPS_${f}}")
-  list(APPEND _graph "${f}=${_deps}")
+  string(APPEND _graph "${f}=${_deps}|")
 endforeach()
 add_test(NAME family_includes
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} "-DGRAPH=${_graph}"
