@@ -5,7 +5,7 @@
 // resurfaced area). Appends one CSV row per run.
 //
 //   patch_validation KEY=VALUE ...   (defaults in brackets)
-//     variant=full|tilt_reuse|skip_fine|short_prep|half_box|active   [full]
+//     variant=full|tilt_reuse|skip_fine|short_prep|half_box|active|active_fine   [full]
 //       tilt_reuse  the bed tilted for slope - 0.9 deg (a donor of the same 2 deg step) is reused
 //       skip_fine   quiescent skip 1e-4 (rest_acceleration 2e-5) in the encounter
 //       short_prep  tilt 1 h and settle 0.5 h instead of 4 h and 2 h
@@ -86,11 +86,20 @@ int main(int argc, char** argv) {
     P.active_set.wake_acceleration = 2e-3;
     P.active_set.sleep_checks = 5;
     P.active_set.check_interval = 10;
+  } else if (variant == "active_fine") {
+    // The same with a 5x finer drive wake (4e-4 rad, 0.023 deg) and rest test: on the first
+    // near-failure bed "active" moved 30 grains against the full run's 7, and a sleeper holding
+    // its contact forces through 0.11 deg of drive change is the first suspect.
+    P.active_set.sleep_speed = 1e-7;
+    P.active_set.sleep_acceleration = 1e-4;
+    P.active_set.wake_acceleration = 4e-4;
+    P.active_set.sleep_checks = 5;
+    P.active_set.check_interval = 10;
   } else if (variant == "half_box") {
     P.params.Lx = P.params.Ly = 0.5 * P.params.Lx;
     P.bed.count = P.bed.count / 4;
   } else if (variant != "full") {
-    std::fprintf(stderr, "patch_validation: variant=%s: use full, tilt_reuse, skip_fine, short_prep, half_box or active\n",
+    std::fprintf(stderr, "patch_validation: variant=%s: use full, tilt_reuse, skip_fine, short_prep, half_box, active or active_fine\n",
                  variant.c_str());
     return 2;
   }
