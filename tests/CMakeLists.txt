@@ -30,7 +30,7 @@ foreach(dir IN LISTS _dirs)
   if(name STREQUAL "framework")
     set(_links tidesurf_framework)  # its tests bring their own toy components
   elseif(name IN_LIST TIDESURF_FAMILIES AND NOT _runs_scenarios)
-    tidesurf_family_closure(_families ${name})
+    tidesurf_family_closure(_families TIDESURF_FAMILY_DEPS_ ${name})
     set(_links tidesurf_framework)
     foreach(f IN LISTS _families)
       list(APPEND _links tidesurf_${f})
