@@ -60,31 +60,6 @@ int max_thread_count() { return kThreadsPerCore * hardware_threads(); }
 
 namespace {
 
-std::string read_file(const std::string& path) {
-  if (std::filesystem::is_directory(path))
-    throw InputError("'" + path + "' is a folder; give the scenario's .yaml file (e.g. scenarios/apophis_2029_quick.yaml)");
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw InputError("cannot read scenario file '" + path + "': no such file or not readable");
-  std::ostringstream s;
-  s << f.rdbuf();
-  return s.str();
-}
-
-YAML::Node parse_yaml(const std::string& text, const std::string& label) {
-  check_yaml_text(text, label, scenario_yaml_limits());
-  try {
-    YAML::Node root = YAML::Load(text);
-    check_yaml_tree(root, label, scenario_yaml_limits());
-    return root;
-  } catch (const YAML::Exception& e) {
-    SourceLocation loc;
-    loc.file = label;
-    loc.line = e.mark.line + 1;
-    loc.column = e.mark.column + 1;
-    throw InputError(loc, "malformed YAML: " + e.msg);
-  }
-}
-
 YAML::Node without_marks(const YAML::Node& n) {
   if (n.IsScalar()) return YAML::Node(n.Scalar());
   if (n.IsSequence()) {
@@ -147,7 +122,7 @@ void apply_override(void* yaml_root, const std::string& assignment, const Source
 }
 
 std::unique_ptr<Scenario> Scenario::load(const std::string& path, const LoadOptions& options) {
-  std::string text = read_file(path);
+  std::string text = read_scenario_text(path);
   std::string dir = std::filesystem::absolute(path).lexically_normal().parent_path().string();
   auto sc = from_text(text, path, dir, options);
   return sc;
@@ -158,7 +133,7 @@ std::unique_ptr<Scenario> Scenario::from_text(const std::string& text, const std
   auto sc = std::make_unique<Scenario>();
   sc->text = text;
   sc->inputs_hash = fnv1a_hex(text + "\n--set\n" + join(options.overrides, "\n"));
-  YAML::Node root = parse_yaml(text, file);
+  YAML::Node root = parse_scenario_yaml(text, file);
   if (!root.IsMap()) {
     SourceLocation loc;
     loc.file = file;

@@ -29,21 +29,7 @@ std::string safe_name(const std::string& s) {
 }  // namespace
 
 std::vector<SweepCase> read_sweep(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream file(path, std::ios::binary);
-  if (std::filesystem::is_directory(path))
-    throw InputError("'" + path + "' is a folder; give the scenario's .yaml file (e.g. scenarios/apophis_2029_quick.yaml)");
-  if (!file) throw InputError("cannot read scenario file '" + path + "': no such file or not readable");
-  std::stringstream text;
-  text << file.rdbuf();
-  YAML::Node root;
-  check_yaml_text(text.str(), path, scenario_yaml_limits());
-  try {
-    root = YAML::Load(text.str());
-  } catch (const YAML::Exception& e) {
-    SourceLocation loc{path, e.mark.line + 1, e.mark.column + 1, ""};
-    throw InputError(loc, "malformed YAML: " + e.msg);
-  }
-  check_yaml_tree(root, path, scenario_yaml_limits());
+  YAML::Node root = parse_scenario_yaml(read_scenario_text(path), path);
   std::vector<SweepCase> cases;
   if (!root.IsMap()) return cases;
   for (const auto& o : overrides)

@@ -3,7 +3,10 @@
 #include <yaml-cpp/yaml.h>
 
 #include <cstdio>
+#include <filesystem>
+#include <fstream>
 #include <map>
+#include <sstream>
 
 #include "framework/errors.hpp"
 
@@ -159,6 +162,28 @@ void check_yaml_text(const std::string& text, const std::string& label, const Ya
 void check_yaml_tree(const YAML::Node& root, const std::string& file, const YamlLimits& limits) {
   TreeWalk walk{file, limits};
   walk.visit(root, 0);
+}
+
+std::string read_scenario_text(const std::string& path) {
+  if (std::filesystem::is_directory(path))
+    throw InputError("'" + path + "' is a folder; give the scenario's .yaml file (e.g. scenarios/apophis_2029_quick.yaml)");
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw InputError("cannot read scenario file '" + path + "': no such file or not readable");
+  std::ostringstream s;
+  s << f.rdbuf();
+  return s.str();
+}
+
+YAML::Node parse_scenario_yaml(const std::string& text, const std::string& label) {
+  check_yaml_text(text, label, scenario_yaml_limits());
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw InputError(at(label, e.mark.line + 1, e.mark.column + 1), "malformed YAML: " + e.msg);
+  }
+  check_yaml_tree(root, label, scenario_yaml_limits());
+  return root;
 }
 
 }  // namespace tidesurf

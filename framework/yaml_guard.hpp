@@ -35,4 +35,11 @@ void check_yaml_text(const std::string& text, const std::string& label, const Ya
 /// keeps both and a lookup silently finds one), naming both lines. `file` labels the positions.
 void check_yaml_tree(const YAML::Node& root, const std::string& file, const YamlLimits& limits);
 
+/// The text of the scenario file at `path`; InputError naming a folder or an unreadable file.
+std::string read_scenario_text(const std::string& path);
+
+/// `text` parsed as a scenario document within scenario_yaml_limits(), both checks included;
+/// malformed YAML is an InputError at its line and column in `label`.
+YAML::Node parse_scenario_yaml(const std::string& text, const std::string& label);
+
 }  // namespace tidesurf

@@ -47,8 +47,6 @@ const bench::Args kDefaults = {  // KEY=VALUE arguments and their defaults
 
 double number(const bench::Args& a, const std::string& key) { return bench::number(kTool, a, key); }
 
-}  // namespace
-
 // The active set of the "active" variants: asleep below 1e-7 m/s and `rest` |g| of imbalance
 // at 5 checks 10 steps apart, woken above `wake` |g|.
 ActiveSet sleeping(double rest, double wake) {
@@ -60,6 +58,8 @@ ActiveSet sleeping(double rest, double wake) {
   a.check_interval = 10;
   return a;
 }
+
+}  // namespace
 
 int main(int argc, char** argv) {
   const auto a = bench::parse_args(kTool, argc, argv, kDefaults);

@@ -44,17 +44,22 @@ std::size_t DemSystem::freeze_below(double z) {
   return count;
 }
 
+void validate(const ActiveSet& a) {
+  auto bad = [](const char* field, const std::string& what) {
+    throw DemParamError(field, "active set: " + std::string(field) + " " + what);
+  };
+  if (!(a.sleep_speed >= 0)) bad("sleep_speed", "must be >= 0 m/s (0 = off)");
+  if (!a.enabled()) return;  // off, nothing reads the thresholds
+  if (!(a.sleep_acceleration > 0)) bad("sleep_acceleration", "must be > 0 (a fraction of |g|)");
+  if (!(a.wake_acceleration > a.sleep_acceleration))
+    bad("wake_acceleration", "(" + std::to_string(a.wake_acceleration) + " of |g|) must exceed sleep_acceleration (" +
+                                 std::to_string(a.sleep_acceleration) + "), or a grain would wake as soon as it slept");
+  if (a.sleep_checks < 1) bad("sleep_checks", "must be >= 1");
+  if (a.check_interval < 1) bad("check_interval", "must be >= 1 step");
+}
+
 void DemSystem::set_active_set(const ActiveSet& a) {
-  auto bad = [](const std::string& what) { throw std::invalid_argument("active set: " + what); };
-  if (!(a.sleep_speed >= 0)) bad("sleep_speed must be >= 0 m/s (0 = off)");
-  if (a.enabled()) {
-    if (!(a.sleep_acceleration > 0)) bad("sleep_acceleration must be > 0 (a fraction of |g|)");
-    if (!(a.wake_acceleration > a.sleep_acceleration))
-      bad("wake_acceleration (" + std::to_string(a.wake_acceleration) + " of |g|) must exceed sleep_acceleration (" +
-          std::to_string(a.sleep_acceleration) + "), or a grain would wake as soon as it slept");
-    if (a.sleep_checks < 1) bad("sleep_checks must be >= 1");
-    if (a.check_interval < 1) bad("check_interval must be >= 1 step");
-  }
+  validate(a);
   if (!a.enabled()) {  // every sleeper wakes with the force it kept
     std::fill(asleep_.begin(), asleep_.end(), 0);
     std::fill(rest_checks_.begin(), rest_checks_.end(), 0);

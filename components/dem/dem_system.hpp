@@ -79,6 +79,10 @@ struct ActiveSet {
   bool enabled() const { return sleep_speed > 0; }
 };
 
+/// Throws DemParamError (naming the ActiveSet field) unless `a` is off or consistent; the one
+/// place its rules are written (set_active_set and the dem.patch parameters both call it).
+void validate(const ActiveSet& a);
+
 class DemSystem {
  public:
   /// External acceleration (m/s^2, patch frame) as a function of the simulation time (s).

@@ -4,6 +4,7 @@
 #include "framework/angles.hpp"
 
 #include <algorithm>
+#include <iterator>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
@@ -93,8 +94,10 @@ void declare_patch_parameters(ParameterSet& p) {
          "surface when the tilt starts (0: off).").at_least(0);
   const dem::ActiveSet& a = P.active_set;
   p.real("sleep_speed", "m/s", text(a.sleep_speed, "m/s"),
-         "Shortcut, NOT validated (on one near-failure bed it moved 30 grains where the full run moved 7: "
-         "docs/accuracy-vs-speed.md \"Near failure\"): the active set. A grain slower than this (translation and "
+         "Shortcut, NOT validated and off by default: on one near-failure bed (4 m, seed 1; no bed-to-bed "
+         "spread measured) it moved 30 grains where the full run moved 7 at 38 deg and 84 against 8 at 38.5 deg, "
+         "and finer thresholds tripped the energy check (docs/accuracy-vs-speed.md \"Near failure\"). The active "
+         "set: A grain slower than this (translation and "
          "R|w|) whose net acceleration |F/m + g| is below sleep_acceleration |g| at sleep_checks consecutive checks "
          "sleeps: held fixed, its contacts kept; it wakes when the drive or an awake neighbour disturbs it "
          "(0: off; docs/dem.md \"Active set\").")
@@ -116,6 +119,14 @@ void declare_patch_parameters(ParameterSet& p) {
            "4 pi G sigma_above upward, direct = pairwise sum + far field (O(N^2), at each neighbour rebuild).");
   p.path("cache_dir", "", "Folder of cached beds and tilted beds (default: DIR/bed_cache).").optional_value();
   p.integer("threads", text(P.threads), "Threads of one patch (0: automatic, one or all, whichever is measured faster as the run goes: two threads run ~30x slower than one while another job holds a core; results do not depend on it).").at_least(0);
+}
+
+bool inert_patch_key(const std::string& key, const Parameters& p) {
+  static const char* const active_set_keys[] = {"sleep_speed", "sleep_acceleration", "wake_acceleration",
+                                                "sleep_checks", "sleep_check_interval"};
+  const bool active_set_key = std::find(std::begin(active_set_keys), std::end(active_set_keys), key) !=
+                              std::end(active_set_keys);
+  return active_set_key && p.real("sleep_speed") == 0.0;
 }
 
 dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& out_dir) {
@@ -170,11 +181,11 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
   P.active_set.wake_acceleration = p.real("wake_acceleration");
   P.active_set.sleep_checks = p.integer("sleep_checks");
   P.active_set.check_interval = p.integer("sleep_check_interval");
-  if (P.active_set.enabled() && !(P.active_set.wake_acceleration > P.active_set.sleep_acceleration))
-    p.fail("wake_acceleration", "wake_acceleration (" + std::to_string(P.active_set.wake_acceleration) +
-                                    ") must exceed sleep_acceleration (" +
-                                    std::to_string(P.active_set.sleep_acceleration) +
-                                    ") when the active set is on, or a grain would wake as soon as it slept");
+  try {
+    dem::validate(P.active_set);
+  } catch (const dem::DemParamError& e) {
+    p.fail(e.field == "check_interval" ? "sleep_check_interval" : e.field, e.what());
+  }
   P.self_gravity.mode = dem::parse_self_gravity_mode(p.string("self_gravity"));
   try {
     dem::validate(P.params);

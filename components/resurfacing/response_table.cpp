@@ -36,14 +36,6 @@ bool operational(const std::string& key) {
   return key == "cache_dir" || key == "threads" || key == "checkpoint_minutes" || key == "snapshot_interval";
 }
 
-// The active set's keys change nothing while it is off (sleep_speed 0): left out then, so the
-// digest of a table computed before they were declared stays the same.
-bool inactive_active_set_key(const std::string& key, const Parameters& params) {
-  const bool active_set_key = key == "sleep_speed" || key == "sleep_acceleration" || key == "wake_acceleration" ||
-                              key == "sleep_checks" || key == "sleep_check_interval";
-  return active_set_key && params.real("sleep_speed") == 0.0;
-}
-
 }  // namespace
 
 std::string patches_csv(const std::vector<ResponsePatch>& patches) {
@@ -101,7 +93,7 @@ std::vector<std::pair<std::string, std::string>> dem_parameters(const Parameters
   std::vector<std::pair<std::string, std::string>> out;
   char b[40];
   for (const ParamSpec& s : declared.specs()) {
-    if (operational(s.key) || inactive_active_set_key(s.key, params)) continue;
+    if (operational(s.key) || inert_patch_key(s.key, params)) continue;
     std::string v;
     switch (s.type) {
       case ParamType::Real: std::snprintf(b, sizeof b, "%.17g", params.real(s.key)), v = b; break;
