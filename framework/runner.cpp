@@ -24,6 +24,8 @@
 
 namespace tidesurf {
 
+std::string git_revision() { return TIDESURF_GIT_REVISION; }
+
 std::string version_string() { return std::string(TIDESURF_VERSION) + " (git " + TIDESURF_GIT_REVISION + ")"; }
 
 namespace {

@@ -36,5 +36,7 @@ void initialize_scenario(Scenario& scenario);
 
 /// Version string "0.1.0 (git abc1234)".
 std::string version_string();
+/// The git revision the binary was built from ("-dirty": with uncommitted changes).
+std::string git_revision();
 
 }  // namespace tidesurf

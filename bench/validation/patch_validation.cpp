@@ -29,6 +29,7 @@
 #include "components/dem/patch_protocol.hpp"
 #include "components/dem/resurfaced_area.hpp"
 #include "framework/angles.hpp"
+#include "framework/runner.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
@@ -126,7 +127,25 @@ int main(int argc, char** argv) {
     run_patch(donor, drive_for(donor_slope), 0.0, 60.0, work + "_donor", cb);
   }
   const double prep0 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-  PatchRun run = run_patch(P, drive_for(slope), 0.0, kWindow, work, cb);
+  const std::string header =
+      "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,"
+      "peak_moving,skipped_s,steps,wall_s,porosity,depth_m,status,engine\n";
+  char lead[256];  // the row's inputs
+  std::snprintf(lead, sizeof lead, "%s,%s,%s,%g,%zu,%llu,%g,%g,%g", variant.c_str(), a.at("contact").c_str(),
+                a.at("prep").c_str(), P.params.Lx, P.bed.count, static_cast<unsigned long long>(P.seed), slope, rise, g);
+  PatchRun run;
+  try {
+    run = run_patch(P, drive_for(slope), 0.0, kWindow, work, cb);
+  } catch (const DemStabilityError& e) {
+    // A run the engine's safety checks stopped is a result too: a row without outcomes.
+    std::string why = e.what();
+    for (char& c : why)
+      if (c == ',' || c == '\n') c = ';';
+    std::fprintf(stderr, "%s: stopped: %s\n", name, e.what());
+    if (!a.at("out").empty())
+      bench::append_csv_row(a.at("out"), header, std::string(lead) + ",,,,,,,,,,stopped: " + why + "," + git_revision() + "\n");
+    return 1;
+  }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - prep0;
   PatchBox box{P.params.Lx, P.params.Ly, true};
   const auto in_top = top_layer_flags(run.radius, run.start_position, box, TopLayerOptions{});
@@ -142,15 +161,11 @@ int main(int argc, char** argv) {
               static_cast<double>(run.steps) * static_cast<double>(run.radius.size()));
   if (!a.at("out").empty()) {
     char row[512];
-    std::snprintf(row, sizeof row, "%s,%s,%s,%g,%zu,%llu,%g,%g,%g,%ld,%zu,%.4f,%ld,%.0f,%lld,%.0f,%.4f,%.4f\n",
-                  variant.c_str(), a.at("contact").c_str(), a.at("prep").c_str(), P.params.Lx, run.radius.size(),
-                  static_cast<unsigned long long>(P.seed), slope, rise, g, moved_all, area.n_counted, area.percent,
-                  peak_moving, run.skipped_time, static_cast<long long>(run.steps_this_run), wall, run.bed.porosity,
-                  run.bed.depth);
-    bench::append_csv_row(a.at("out"),
-                          "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,"
-                          "peak_moving,skipped_s,steps,wall_s,porosity,depth_m\n",
-                          row);
+    std::snprintf(row, sizeof row, "%s,%ld,%zu,%.4f,%ld,%.0f,%lld,%.0f,%.4f,%.4f,ok,%s\n", lead, moved_all,
+                  area.n_counted, area.percent, peak_moving, run.skipped_time,
+                  static_cast<long long>(run.steps_this_run), wall, run.bed.porosity, run.bed.depth,
+                  git_revision().c_str());
+    bench::append_csv_row(a.at("out"), header, row);
   }
   return 0;
 }

@@ -2,7 +2,8 @@
 # The validation table of docs/accuracy-vs-speed.md ("Near failure"): every variant of
 # patch_validation against the full computation on the same near-failure drive and bed seeds,
 # JOBS (default 2) single-thread runs at once, one row each appended to
-# bench/validation/results.csv (small, committed; a rerun skips the rows it holds).
+# bench/validation/results.csv (small, committed; a rerun skips the runs it holds with status ok,
+# so a row marked stopped or superseded is run again).
 #   bench/validation/run.sh [VARIANTS] [SEEDS]     e.g.  run.sh "full half_box" "1 2 3 4 5"
 # Env: CONTACT (seed_table), PREP (poured), BOX (8), COUNT (7141), SLOPE (38), RISE (1.5), JOBS.
 set -euo pipefail
@@ -16,20 +17,20 @@ tool="$root/build/release/bench/patch_validation"
 results="$root/bench/validation/results.csv"
 logs="$root/out/validation/logs"
 mkdir -p "$logs"
-[[ -f "$results" ]] || echo "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,peak_moving,skipped_s,steps,wall_s,porosity,depth_m" >"$results"
+[[ -f "$results" ]] || echo "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,peak_moving,skipped_s,steps,wall_s,porosity,depth_m,status,engine" >"$results"
 running=0
 for seed in $seeds; do
   for v in $variants; do
     # A row's box and grains are the variant's own (half_box: box/2, count/4).
     if awk -F, -v v="$v" -v c="$contact" -v p="$prep" -v s="$seed" -v sl="$slope" -v r="$rise" \
-         'NR > 1 && $1 == v && $2 == c && $3 == p && $6 == s && $7 + 0 == sl + 0 && $8 + 0 == r + 0 { f = 1 } END { exit !f }' "$results"; then
+         'NR > 1 && $1 == v && $2 == c && $3 == p && $6 == s && $7 + 0 == sl + 0 && $8 + 0 == r + 0 && $19 == "ok" { f = 1 } END { exit !f }' "$results"; then
       continue
     fi
     log="$logs/${v}_${contact}_${prep}_${box}m_s${seed}_${slope}_${rise}.log"
     echo "patch_validation: $v seed $seed -> $log" >&2
     "$tool" variant="$v" contact="$contact" prep="$prep" box="$box" count="$count" seed="$seed" \
       slope="$slope" rise="$rise" out="$results" cache="$root/out/validation/beds" \
-      work="$root/out/validation/work" >"$log" 2>&1 &
+      work="$root/out/validation/work" >"$log" 2>&1 || true &
     running=$((running + 1))
     if (( running >= jobs )); then wait -n; running=$((running - 1)); fi
   done

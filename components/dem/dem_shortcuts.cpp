@@ -60,7 +60,9 @@ void validate(const ActiveSet& a) {
 
 void DemSystem::set_active_set(const ActiveSet& a) {
   validate(a);
-  if (!a.enabled()) {  // every sleeper wakes with the force it kept
+  if (!a.enabled()) {  // every sleeper wakes, with its force of this state
+    for (std::size_t k = 0; k < asleep_.size(); ++k)
+      if (asleep_[k]) refresh_force(k);
     std::fill(asleep_.begin(), asleep_.end(), 0);
     std::fill(rest_checks_.begin(), rest_checks_.end(), 0);
   }
@@ -94,8 +96,11 @@ bool DemSystem::rests_now(std::size_t k) const {
 
 void DemSystem::wake_touched_sleepers() {
   // Every step: a sleeper touching an awake grain that does not rest (it moves, or it pushes
-  // against the sleeper and is out of balance) wakes now. It feels the new contact one step
-  // late (its force of this step was not summed): a 1/N error in that collision's impulse.
+  // against the sleeper and is out of balance) wakes now, with its force of this state
+  // (compute_forces did not sum it): its first half kick then feels the new contact. The
+  // sleepers are collected first, so a wake does not spread through the bed within one step.
+  std::vector<std::size_t>& woken = woken_;
+  woken.clear();
   const std::size_t np = pairs_.size();
   for (std::size_t q = 0; q < np; ++q) {
     if (!pairs_.touching[q]) continue;
@@ -103,14 +108,42 @@ void DemSystem::wake_touched_sleepers() {
     if (asleep_[i] == asleep_[j]) continue;
     const std::size_t sleeper = asleep_[i] ? i : j, other = asleep_[i] ? j : i;
     if (p_.frozen[other] || p_.lofted[other] || rests_now(other)) continue;
-    asleep_[sleeper] = 0;
-    rest_checks_[sleeper] = 0;
+    woken.push_back(sleeper);
   }
+  for (std::size_t k : woken)
+    if (asleep_[k]) wake(k);  // (a sleeper may be listed twice)
+}
+
+void DemSystem::wake(std::size_t k) {
+  // As if it had been awake through the step that just ended: at rest and in balance, its
+  // first half kick and drift were nothing; its second half kick is the force of this state.
+  asleep_[k] = 0;
+  rest_checks_[k] = 0;
+  refresh_force(k);
+  const double hdt = 0.5 * c_.dt, hm = hdt / p_.mass[k], hI = hdt / p_.inertia[k];
+  const Vec3 g = g_last_ + self_gravity(k);
+  p_.vx[k] += hm * p_.fx[k] + hdt * g.x();
+  p_.vy[k] += hm * p_.fy[k] + hdt * g.y();
+  p_.vz[k] += hm * p_.fz[k] + hdt * g.z();
+  p_.wx[k] += hI * p_.tx[k];
+  p_.wy[k] += hI * p_.ty[k];
+  p_.wz[k] += hI * p_.tz[k];
 }
 
 void DemSystem::update_active_set() {
   const std::size_t n = size();
   const double g = g_last_.norm();
+  // A sleeper's force changes only through its contacts with awake grains (between sleepers
+  // nothing moves): those sleepers get their force of this state before the drive's test.
+  std::vector<std::size_t>& boundary = woken_;
+  boundary.clear();
+  for (std::size_t q = 0; q < pairs_.size(); ++q) {
+    const std::size_t i = static_cast<std::size_t>(pairs_.pairs[q].i), j = static_cast<std::size_t>(pairs_.pairs[q].j);
+    if (pairs_.touching[q] && asleep_[i] != asleep_[j]) boundary.push_back(asleep_[i] ? i : j);
+  }
+  std::sort(boundary.begin(), boundary.end());
+  boundary.erase(std::unique(boundary.begin(), boundary.end()), boundary.end());
+  for (std::size_t k : boundary) refresh_force(k);
   // The rest test of the awake grains (a failed one resets the count), the drive's wakes (it
   // left a sleeper's balance), then the sleeps: the grains at rest for sleep_checks checks.
   bool slept = false;
@@ -118,10 +151,7 @@ void DemSystem::update_active_set() {
   for (std::size_t k = 0; k < n; ++k) {
     if (p_.lofted[k] || p_.frozen[k]) continue;
     if (asleep_[k]) {
-      if (imbalance_of(p_, k, g_last_, sgx_, sgy_, sgz_) > active_.wake_acceleration * g) {
-        asleep_[k] = 0;
-        rest_checks_[k] = 0;
-      }
+      if (imbalance_of(p_, k, g_last_, sgx_, sgy_, sgz_) > active_.wake_acceleration * g) wake(k);
     } else {
       rest_checks_[k] = rests_now(k) ? rest_checks_[k] + 1 : 0;
       if (rest_checks_[k] >= active_.sleep_checks) {

@@ -542,7 +542,7 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
     for (long b = 0; b < nb; ++b) {
       const long kend = std::min(n, (b + 1) * kBlock);
       for (long k = b * kBlock; k < kend; ++k) {
-        if (sleeping && asleep[k]) continue;  // held fixed, its force kept for the wake test
+        if (sleeping && asleep[k]) continue;  // held fixed; its force is refreshed when tested (refresh_force)
         if (p_.lofted[k] || p_.frozen[k]) {  // fixed: their forces move nothing
           p_.fx[k] = p_.fy[k] = p_.fz[k] = p_.tx[k] = p_.ty[k] = p_.tz[k] = 0;
           continue;
@@ -597,6 +597,57 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
     maxov_of[static_cast<std::size_t>(tid)] = std::max(maxov_of[static_cast<std::size_t>(tid)], maxov);
   }
   max_overlap_ = *std::max_element(maxov_of.begin(), maxov_of.end());
+}
+
+void DemSystem::refresh_force(std::size_t k) {
+  const KernelConstants kc = kernel_constants(params_, c_, 0.0);  // springs not advanced
+  const Particles& p = p_;
+  double F[3] = {0, 0, 0}, T[3] = {0, 0, 0};
+  // One pair as compute_forces evaluates it (n from i to j, the velocities predicted for the
+  // step's end), its force and couple added to k's sums with k's sign and lever.
+  auto add_pair = [&](std::size_t q) {
+    const PairList::Pair& pr = pairs_.pairs[q];
+    const std::size_t i = static_cast<std::size_t>(pr.i), j = static_cast<std::size_t>(pr.j);
+    const double d[3] = {p.x[j] + pr.sx - p.x[i], p.y[j] + pr.sy - p.y[i], p.z[j] - p.z[i]};
+    const double sumR = p.radius[i] + p.radius[j];
+    const double dist = std::sqrt(d[0] * d[0] + d[1] * d[1] + d[2] * d[2]);
+    if (!(dist < sumR)) return;
+    const double n[3] = {d[0] / dist, d[1] / dist, d[2] / dist};
+    const double sw[3] = {p.radius[i] * pwx_[i] + p.radius[j] * pwx_[j], p.radius[i] * pwy_[i] + p.radius[j] * pwy_[j],
+                          p.radius[i] * pwz_[i] + p.radius[j] * pwz_[j]};
+    const double vrel[3] = {pvx_[i] - pvx_[j] + sw[1] * n[2] - sw[2] * n[1],
+                            pvy_[i] - pvy_[j] + sw[2] * n[0] - sw[0] * n[2],
+                            pvz_[i] - pvz_[j] + sw[0] * n[1] - sw[1] * n[0]};
+    const double wrel[3] = {pwx_[i] - pwx_[j], pwy_[i] - pwy_[j], pwz_[i] - pwz_[j]};
+    ContactHistory h = pairs_.history[q];
+    double Fc[3], M[3];
+    contact_kernel(kc, n, sumR - dist, vrel, wrel, pr.ks, pr.damp, pr.rr, false, pairs_.touching[q] != 0, h, Fc, M);
+    const double sign = (i == k) ? 1.0 : -1.0, lever = p.radius[k];
+    for (int a = 0; a < 3; ++a) {
+      F[a] += sign * Fc[a];
+      T[a] += sign * M[a];
+    }
+    cross_add(n, Fc, lever, T);  // (R_i n) x F on i, (-R_j n) x (-F) on j: the same sign
+  };
+  for (std::size_t q = pairs_.row_start[k]; q < pairs_.row_start[k + 1]; ++q) add_pair(q);
+  for (std::size_t c = pairs_.col_start[k]; c < pairs_.col_start[k + 1]; ++c) add_pair(pairs_.col_pairs[c]);
+  if (params_.floor && p.z[k] < p.radius[k]) {
+    const double n[3] = {0, 0, -1};
+    const double R = p.radius[k];
+    const double vrel[3] = {pvx_[k] - R * pwy_[k], pvy_[k] + R * pwx_[k], pvz_[k]};
+    const double wrel[3] = {pwx_[k], pwy_[k], pwz_[k]};
+    ContactHistory h = floor_hist_[k];
+    double Fc[3], M[3];
+    const PairScale fs = pair_scale(p.mass[k], c_.mu_ref);
+    contact_kernel(kc, n, R - p.z[k], vrel, wrel, fs.stiffness, fs.damping, R, false, floor_touch_[k] != 0, h, Fc, M);
+    for (int a = 0; a < 3; ++a) {
+      F[a] += Fc[a];
+      T[a] += M[a];
+    }
+    cross_add(n, Fc, R, T);
+  }
+  p_.fx[k] = F[0]; p_.fy[k] = F[1]; p_.fz[k] = F[2];
+  p_.tx[k] = T[0]; p_.ty[k] = T[1]; p_.tz[k] = T[2];
 }
 
 void DemSystem::step(long n) {

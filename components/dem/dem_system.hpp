@@ -208,6 +208,12 @@ class DemSystem {
   const ContactHistory& floor_history(std::size_t i) const { return floor_hist_[i]; }
   /// Work done on the particles by the external acceleration since construction/load, J.
   double external_work() const { return work_; }
+  /// Mechanical energy minus its value at the last reference minus the external work since
+  /// then, J: what the energy check compares with its tolerance (never positive beyond the
+  /// integrator's fluctuation in a sound run). The reference restarts at interventions.
+  double energy_growth() const { return kinetic_energy() + elastic_energy() - energy0_ - work_; }
+  /// The energy check's scale: the reference energy plus all work exchanged since, J.
+  double energy_scale() const { return energy0_ + work_abs_; }
 
   // ---- checkpoint / bed file (versioned header + CRC-32, written atomically) ----
   void save(const std::string& path) const;
@@ -267,12 +273,19 @@ class DemSystem {
   std::vector<std::uint8_t> asleep_;       // 1: asleep (active set); in checkpoints
   std::vector<std::int32_t> rest_checks_;  // consecutive checks at rest; in checkpoints
   std::int64_t slept_grain_steps_ = 0;
+  std::vector<std::size_t> woken_;  // wake_touched_sleepers: this step's wakes (scratch)
   /// One check of the active set: rest tests, the drive's wakes, then sleeps.
   void update_active_set();
   /// Every step: sleepers touching an awake grain that does not rest wake.
   void wake_touched_sleepers();
   /// The rest test of one awake grain (speed and |F/m + g| against the active set's limits).
   bool rests_now(std::size_t k) const;
+  /// Grain k's contact force and torque at the current state, from its touching pairs and the
+  /// floor, without advancing or storing any history: a sleeper's force is not summed by
+  /// compute_forces, so the active set refreshes it with this before it tests or wakes it.
+  void refresh_force(std::size_t k);
+  /// Wakes sleeper k at the end of a step: its force of this state and the step's second half kick.
+  void wake(std::size_t k);
   std::vector<double> scratch_;  // per-block momentum partial sums of a step
   std::vector<std::int32_t> overlapping_;  // compute_forces: indices of the overlapping pairs
   std::vector<double> row_sum_;  // compute_forces: 6 per particle, force and torque of its rows

@@ -249,8 +249,9 @@ TEST(ActiveSet, ARestingColumnFallsAsleepAndStaysWhereTheFullRunKeepsIt) {
 }
 
 // A sleeper hit by a moving grain wakes at the first touching step and takes the impulse: it
-// feels the contact one step late (N = 30 steps per collision), so how far it is pushed is
-// within a few % of the full run's (1.116 against 1.134 mm measured).
+// wakes with the force of that state and the step's second half kick, so how far it is pushed
+// is the full run's to 0.1 % (1.133 against 1.134 mm measured; 1.116 mm when a woken grain
+// kept the force it fell asleep with and missed that half kick).
 TEST(ActiveSet, ASleeperHitByAMovingGrainWakesAndTakesTheImpulse) {
   const DemParams p = floor_params();
   auto pair_on_floor = [&]() {
@@ -277,7 +278,7 @@ TEST(ActiveSet, ASleeperHitByAMovingGrainWakesAndTakesTheImpulse) {
   const double vf = full.unwrapped_position(0).x() - 1.0, va = fast.unwrapped_position(0).x() - 1.0;
   std::printf("hit grain's travel: full %.4g m, active set %.4g m\n", vf, va);
   ASSERT_LT(vf, -5e-4) << "the full run's grain moved (the test needs a collision)";
-  EXPECT_NEAR(va, vf, 0.1 * std::fabs(vf));
+  EXPECT_NEAR(va, vf, 0.01 * std::fabs(vf));
 }
 
 // Under a slowly rising slope a sleeping sphere wakes when the drive leaves its balance and
@@ -303,6 +304,42 @@ TEST(ActiveSet, TheDriveWakesASleeperAndTheRollingOnsetIsKept) {
   // Each wake (every 1e-3 rad of tilt, ~0.4 s here) costs the rest and sleep checks (150 steps)
   // and the ringing of the step: about half the steps are slept (0.48 measured).
   EXPECT_GT(fast.slept_grain_steps(), fast.steps_taken() / 3) << "the sphere slept through much of the wait";
+}
+
+// Sleep-wake cycles keep the energy account: the drive turns by 4 deg every 1.5 s (every
+// sleeper wakes at the turn and most fall asleep again before the next), and the engine's
+// growth E_mech - E_ref - W_ext stays within the integrator's fluctuation, as in the full run.
+// A woken grain that started from a force it kept while asleep would gain or lose the
+// difference in its first half kick.
+TEST(ActiveSet, SleepWakeCyclesKeepTheEnergyAccount) {
+  auto rocking = [](double t) {  // 0, 4, 8, 4, 0, 4, ... deg, held 1.5 s each
+    const int k = static_cast<int>(t / 1.5) % 4;
+    const double a = (k == 3 ? 1 : k) * 4.0 * kDeg;
+    return Vec3(2.0 * std::sin(a), 0.0, -2.0 * std::cos(a));
+  };
+  DemSystem full = settled_column("active_energy_a.bin");
+  DemSystem fast = settled_column("active_energy_b.bin");
+  fast.set_active_set(sleeping(2e-3, 2e-2, 5e-2));  // a turn of 4 deg is 0.07 |g| of imbalance
+  double worst_full = 0, worst_fast = 0;
+  std::size_t wakes = 0, peak_asleep = 0;
+  std::vector<bool> was(fast.size(), false);
+  for (DemSystem* s : {&full, &fast}) s->set_acceleration(rocking);
+  for (double t = 4.05; t < 16.0; t += 0.05) {
+    full.advance_to(t);
+    fast.advance_to(t);
+    worst_full = std::max(worst_full, full.energy_growth() / full.energy_scale());
+    worst_fast = std::max(worst_fast, fast.energy_growth() / fast.energy_scale());
+    for (std::size_t i = 0; i < fast.size(); ++i) {
+      wakes += was[i] && !fast.asleep(i);
+      was[i] = fast.asleep(i);
+    }
+    peak_asleep = std::max(peak_asleep, fast.asleep_count());
+  }
+  std::printf("largest energy growth / scale: full run %.3g, active set %.3g; %zu wakes seen, up to %zu of %zu asleep\n",
+              worst_full, worst_fast, wakes, peak_asleep, fast.size());
+  ASSERT_GT(peak_asleep, fast.size() / 2) << "the cycles need sleepers";
+  ASSERT_GT(wakes, fast.size()) << "the cycles need wakes";
+  EXPECT_LT(worst_fast, std::max(2.0 * worst_full, 0.01));
 }
 
 TEST(ActiveSet, ResumesBitIdenticallyAndDoesNotDependOnTheThreadCount) {
