@@ -186,12 +186,16 @@ TriangleMesh read_mesh(const std::string& path, const MeshReadOptions& options) 
   if (first.size() == 2 && is_integer(first[0]) && is_integer(first[1])) {
     // "nv nf", then nv coordinate lines, then nf facet lines (Basilisk's Eros table).
     mesh.format = "counts";
+    // Digits only, so strtol saturates at LONG_MAX at worst: counts beyond the file's lines
+    // are refused before they are added (a count near LONG_MAX would overflow the sum).
     const long nv = std::strtol(first[0].c_str(), nullptr, 10);
     const long nf = std::strtol(first[1].c_str(), nullptr, 10);
-    if (static_cast<long>(lines.size()) != 1 + nv + nf)
+    const long n_lines = static_cast<long>(lines.size());
+    if (nv >= n_lines || nf >= n_lines || 1 + nv + nf != n_lines)
       throw MeshError(where(path, lines.front().number) + "header announces " + first[0] +
-                      " vertices and " + first[1] + " facets (" + std::to_string(1 + nv + nf) +
-                      " data lines) but the file has " + std::to_string(lines.size()) +
+                      " vertices and " + first[1] + " facets (" +
+                      (nv >= n_lines || nf >= n_lines ? "more than the file's" : std::to_string(1 + nv + nf)) +
+                      " lines with the header) but the file has " + std::to_string(lines.size()) +
                       " non-empty lines");
     for (long i = 1; i <= nv; ++i) {
       const Line& l = lines[i];

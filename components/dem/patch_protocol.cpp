@@ -51,7 +51,8 @@ void add_shortcuts(Digest& d, const PatchProtocol& P) {
   d.add_value(static_cast<std::uint64_t>(P.quiescent_all_stages));
   if (P.active_set.enabled()) {  // keys without it stay as they were
     const ActiveSet& a = P.active_set;
-    d.add("active set");
+    // "2": sleepers wake with their current force (1ccb802); beds tilted before are not reused.
+    d.add("active set 2");
     for (double v : {a.sleep_speed, a.sleep_acceleration, a.wake_acceleration}) d.add_value(v);
     d.add_value(static_cast<std::uint64_t>(a.sleep_checks));
     d.add_value(static_cast<std::uint64_t>(a.check_interval));

@@ -117,6 +117,22 @@ TEST(MeshIo, CoordinatesBeyondAnySmallBodyAreRefusedAtTheirLine) {
   EXPECT_THAT(read_error("formats/cube_counts.txt", big), HasSubstr("farther than 1e+10 m"));
 }
 
+TEST(MeshIo, CountsBeyondTheFileAreRefusedWithoutOverflow) {
+  // Found by the libFuzzer run of bench/fuzz.md (fuzz_mesh, UBSan): a facet count near LONG_MAX
+  // overflowed 1 + nv + nf (signed overflow, undefined) before the comparison with the lines.
+  const std::string path = ::testing::TempDir() + "/tidesurf_mesh_huge_count.txt";
+  {
+    std::ofstream f(path);
+    f << "3 100000000000000000000000000\n0 0 0\n1 0 0\n0 1 0\n1 2 3\n";
+  }
+  try {
+    read_mesh(path, MeshReadOptions{});
+    ADD_FAILURE() << "a count of 1e26 facets was accepted";
+  } catch (const MeshError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("tidesurf_mesh_huge_count.txt:1: header announces 3 vertices and 100000000000000000000000000 facets (more than the file's"));
+  }
+}
+
 TEST(MeshIo, TetgenNodeFace) {
   const std::string g = std::string(TIDESURF_TEST_DATA) + "/gravity/";
   const TriangleMesh m = read_tetgen(g + "esa_cube.node", g + "esa_cube.face");
