@@ -5,15 +5,21 @@
 # bench/validation/results.csv (small, committed; a rerun skips the runs it holds with status ok,
 # so a row marked stopped or superseded is run again).
 #   bench/validation/run.sh [VARIANTS] [SEEDS]     e.g.  run.sh "full half_box" "1 2 3 4 5"
-# Env: CONTACT (seed_table), PREP (poured), BOX (8), COUNT (7141), SLOPE (38), RISE (1.5), JOBS.
+# Env: CONTACT (seed_table), PREP (poured), BOX (8), COUNT (7141), SLOPE (38), RISE (1.5), JOBS, TOOL.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 variants=${1:-"full half_box tilt_reuse skip_fine short_prep"}
 seeds=${2:-"1 2 3 4 5"}
 contact=${CONTACT:-seed_table} prep=${PREP:-poured} box=${BOX:-8} count=${COUNT:-7141}
 slope=${SLOPE:-38} rise=${RISE:-1.5} jobs=${JOBS:-2}
-"$root/scripts/build" patch_validation >&2
-tool="$root/build/release/bench/patch_validation"
+# TOOL=<a copied patch_validation binary>: a queue of long runs keeps one engine while the tree
+# is edited and rebuilt (otherwise the tool is built from the tree first).
+if [[ -n ${TOOL:-} ]]; then
+  tool=$TOOL
+else
+  "$root/scripts/build" patch_validation >&2
+  tool="$root/build/release/bench/patch_validation"
+fi
 results="$root/bench/validation/results.csv"
 logs="$root/out/validation/logs"
 mkdir -p "$logs"
