@@ -1,4 +1,4 @@
-// Helper for the LAMMPS side-by-side (built by run.sh with g++, not by CMake):
+// Helper for the LAMMPS side-by-side (the CMake target dem_tools, built by run.sh):
 //   dem_tools export BED.bin OUT.data   writes a LAMMPS atom_style sphere data file and prints
 //                                       the contact constants as shell variables
 //   dem_tools run BED.bin STEPS THREADS [as-is]
@@ -6,6 +6,10 @@
 //                                       wall time and particle-steps/s; the grains are first
 //                                       renumbered in space (sort_spatially, as build_bed
 //                                       delivers them) unless "as-is" is given
+//   dem_tools run-seed BED.bin STEPS THREADS
+//                                       the same with the seed's contact (k_n per pair, from
+//                                       its damping table; dem.patch's default) put on the bed
+//                                       first: LAMMPS takes one k_n, so only our side runs it
 //   dem_tools orders BED.bin STEPS TRIALS [TILE]
 //                                       one thread, the same bed in several particle orders,
 //                                       alternated, median and best of TRIALS: the file's order,
@@ -68,7 +72,7 @@ std::vector<std::size_t> shuffled(std::size_t n, std::size_t tile, bool alike) {
 int main(int argc, char** argv) {
   if (argc < 4) {
     std::fprintf(stderr,
-                 "usage: dem_tools export BED OUT.data | run BED STEPS THREADS [as-is] | "
+                 "usage: dem_tools export BED OUT.data | run BED STEPS THREADS [as-is] | run-seed BED STEPS THREADS | "
                  "orders BED STEPS TRIALS [TILE]\n");
     return 2;
   }
@@ -114,18 +118,26 @@ int main(int argc, char** argv) {
                 s.contact_count());
     return 0;
   }
-  if (cmd == "run" && argc >= 5) {
+  if ((cmd == "run" || cmd == "run-seed") && argc >= 5) {
     const long steps = std::atol(argv[3]);
     const bool sorted = !(argc >= 6 && std::string(argv[5]) == "as-is");
+    if (cmd == "run-seed") {  // the seed's law on this bed's grains (its sizes set the table)
+      DemParams seed = seed_contact_params();
+      seed.Lx = s.params().Lx;
+      seed.Ly = s.params().Ly;
+      const ContactConstants& c = s.constants();
+      s.set_contact(derive_constants(seed, c.r_min, c.r_max, c.m_min, c.m_max));
+      s.step(2000);  // the bed finds its overlaps under the softer law before it is timed
+    }
     if (sorted) s.sort_spatially();
     s.set_threads(std::atoi(argv[4]));
     s.step(10);  // warm-up
     const auto t0 = std::chrono::steady_clock::now();
     s.step(steps);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("tidesurf threads=%s order=%s steps=%ld wall=%.4f s rate=%.4g particle-steps/s "
+    std::printf("tidesurf threads=%s order=%s contact=%s steps=%ld wall=%.4f s rate=%.4g particle-steps/s "
                 "contacts=%zu\n",
-                argv[4], sorted ? "sorted" : "as-is", steps, sec,
+                argv[4], sorted ? "sorted" : "as-is", cmd == "run-seed" ? "seed_table" : "constant", steps, sec,
                 static_cast<double>(s.size()) * steps / sec, s.contact_count());
     return 0;
   }

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Side-by-side throughput of tidesurf's DEM and LAMMPS 'pair_style granular' on the same
-# settled bed, 1 and 2 cores, runs alternated, best of 3.
+# settled bed, 1 and 2 cores, runs alternated, best of 3; our rate with the seed's contact
+# (k_n per pair, dem.patch's default) on the same grains beside it.
 # usage: [BUILD=build/release] [CORES="1 2"] [ORDER=as-is] bench/dem_vs_lammps/run.sh [BED.bin] [STEPS]
 #   BED.bin defaults to build/dem_bench_bed.bin (made by bench_dem on first use). Use a poured
 #   bed (one dem.patch built: out/bed_cache/bed_<key>.bed) for numbers that hold for real runs:
@@ -40,6 +41,10 @@ for trial in 1 2 3; do
     # other at every barrier (measured: 0.2 M vs 6.5 M particle-steps/s with 2 threads).
     r=$(OMP_NUM_THREADS=$np "$work/dem_tools" run "$bed" "$steps" "$np" "${ORDER:-sorted}" | sed 's/.*rate=\([^ ]*\).*/\1/')
     rate[ours_$np]="${rate[ours_$np]:-} $r"
+    # Our rate with the seed's contact (k_n per pair) on the same grains, beside: LAMMPS's
+    # pair_style takes one k_n, so the ratio is taken at the constant k_n above.
+    rs=$(OMP_NUM_THREADS=$np "$work/dem_tools" run-seed "$bed" "$steps" "$np" | sed 's/.*rate=\([^ ]*\).*/\1/')
+    rate[seed_$np]="${rate[seed_$np]:-} $rs"
     (cd "$work" && OMP_NUM_THREADS=1 mpirun --allow-run-as-root --oversubscribe -np "$np" \
        lmp -in in.granular -log "$work/lammps_$np.log" -screen none >/dev/null)
     loop=$(grep "Loop time" "$work/lammps_$np.log" | tail -1)
@@ -47,9 +52,9 @@ for trial in 1 2 3; do
     l=$(python3 -c "print($N*$steps/$t)")
     rate[lammps_$np]="${rate[lammps_$np]:-} $l"
     cpu=$(grep "CPU use" "$work/lammps_$np.log" | tail -1)
-    echo "trial $trial np=$np: tidesurf $r, LAMMPS $l particle-steps/s ($loop; $cpu)"
+    echo "trial $trial np=$np: tidesurf $r (seed contact $rs), LAMMPS $l particle-steps/s ($loop; $cpu)"
   done
 done
-for np in ${CORES:-1 2}; do for k in ours_$np lammps_$np; do
+for np in ${CORES:-1 2}; do for k in ours_$np seed_$np lammps_$np; do
   echo "best of 3, $k: $(echo ${rate[$k]} | tr ' ' '\n' | best) particle-steps/s"
 done; done
