@@ -12,6 +12,8 @@
 //     start=<deg> [0]  tilt to this slope at fast=<deg/h> [60] first, then at rate: skips
 //       the quiet start of the tilt (nothing moves below ~25 deg), measured in docs/dem.md
 //     threshold=<R> [0.5]   out=<csv to append the result row to> []
+//     sleep=off|coarse|fine [off]   the active set of patch_validation's "active" (sleep below
+//       1e-7 m/s and 5e-4 |g|, wake at 2e-3 |g|) or "active_fine" (1e-4, 4e-4) variants
 //     cache=<folder for built beds> [out/failure_angle_beds]
 //
 // Prints a line per 0.5 deg (tilt, moved fraction, kinetic energy / (M g R_min)) and at the
@@ -44,7 +46,7 @@ const char* const kTool = "failure_angle";
 const bench::Args kDefaults = {
     {"contact", "seed_table"}, {"box", "4"}, {"count", "1785"}, {"seed", "1"}, {"g", "1e-4"}, {"floor", "flat"},
     {"rate", "10"}, {"max", "50"}, {"threshold", "0.5"}, {"out", ""}, {"cache", "out/failure_angle_beds"},
-    {"prep", "poured"}, {"pile", "11000"}, {"start", "0"}, {"fast", "60"}};
+    {"prep", "poured"}, {"pile", "11000"}, {"start", "0"}, {"fast", "60"}, {"sleep", "off"}};
 
 double number(const bench::Args& a, const std::string& key) { return bench::number(kTool, a, key); }
 
@@ -133,6 +135,23 @@ int main(int argc, char** argv) {
   s.set_threads(1);
   s.reset_clock(0.0);
   s.mark_reference();
+  if (a.at("sleep") != "off") {
+    ActiveSet act;
+    act.sleep_speed = 1e-7;
+    act.sleep_checks = 5;
+    act.check_interval = 10;
+    if (a.at("sleep") == "coarse") {
+      act.sleep_acceleration = 5e-4;
+      act.wake_acceleration = 2e-3;
+    } else if (a.at("sleep") == "fine") {
+      act.sleep_acceleration = 1e-4;
+      act.wake_acceleration = 4e-4;
+    } else {
+      std::fprintf(stderr, "failure_angle: sleep=%s: use off, coarse or fine\n", a.at("sleep").c_str());
+      return 2;
+    }
+    s.set_active_set(act);
+  }
   s.set_acceleration([=](double t) {
     const double th = tilt_at(t);
     return Vec3(g * std::sin(th), 0.0, -g * std::cos(th));
@@ -172,14 +191,15 @@ int main(int argc, char** argv) {
               threshold, crossed[0], crossed[1], crossed[2], wall, build_s);
   if (!a.at("out").empty()) {
     char row[512];
-    std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d,%s,%.3g\n",
+    std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d,%s,%.3g,%s\n",
                   a.at("contact").c_str(), p.Lx, s.size(), a.at("floor").c_str(),
                   static_cast<unsigned long long>(seed), g, number(a, "rate"), bed.depth,
                   bed.porosity, bed.coordination, s.k_n(), s.dt(), crossed[0], crossed[1],
-                  crossed[2], wall, stopped.empty() ? 0 : 1, a.at("prep").c_str(), number(a, "start"));
+                  crossed[2], wall, stopped.empty() ? 0 : 1, a.at("prep").c_str(), number(a, "start"),
+                  a.at("sleep").c_str());
     bench::append_csv_row(a.at("out"),
                           "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,"
-                          "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg\n",
+                          "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg,sleep\n",
                           row);
   }
   return 0;

@@ -4,46 +4,53 @@
 # time (one thread each), appending one row per run to bench/failure_angle/results.csv (small,
 # committed: a rerun skips what is there). Logs go to out/failure_angle/.
 #   bench/failure_angle/run.sh [CONFIG_FILTER] [SEEDS]    e.g.  run.sh seed_table "1 2 3 4 5"
-# Configurations: "contact box count floor prep start" lines below (start: the slope reached
-# fast before the seed's rate, failure_angle's start=); JOBS (default 2) runs at once.
+# Configurations: "contact box count floor prep start sleep" lines below (start: the slope reached
+# fast before the seed's rate, failure_angle's start=; sleep: the active set, off/coarse/fine);
+# JOBS (default 2) runs at once; TOOL=<a copied failure_angle binary> keeps one engine.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 filter=${1:-}
 seeds=${2:-"1 2 3 4 5"}
 jobs=${JOBS:-2}
-"$root/scripts/build" failure_angle >&2
-tool="$root/build/release/bench/failure_angle"
+if [[ -n ${TOOL:-} ]]; then
+  tool=$TOOL
+else
+  "$root/scripts/build" failure_angle >&2
+  tool="$root/build/release/bench/failure_angle"
+fi
 results="$root/bench/failure_angle/results.csv"
 logs="$root/out/failure_angle"
 mkdir -p "$logs"
-[[ -f "$results" ]] || echo "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg" >"$results"
+[[ -f "$results" ]] || echo "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg,sleep" >"$results"
 configs=(  # in the order they are worth running
-  "seed_table 4 1785 flat poured 20"
-  "seed_table 4 1785 flat carved 20"
-  "seed_table 4 1785 rough poured 20"
-  "seed_table 4 5355 flat poured 20"
-  "seed_table 4 1785 flat poured 0"
-  "0.006 4 1785 flat poured 20"
-  "seed_table 4 1785 rough carved 20"
-  "seed_table 4 5355 rough poured 20"
-  "0.02 4 1785 flat poured 20"
-  "0.006 4 1785 rough poured 20"
-  "seed_table 8 7141 flat poured 20"
+  "seed_table 4 1785 flat poured 20 off"
+  "seed_table 4 1785 flat poured 20 coarse"
+  "seed_table 4 1785 flat poured 20 fine"
+  "seed_table 4 1785 flat carved 20 off"
+  "seed_table 4 1785 rough poured 20 off"
+  "seed_table 4 5355 flat poured 20 off"
+  "seed_table 4 1785 flat poured 0 off"
+  "0.006 4 1785 flat poured 20 off"
+  "seed_table 4 1785 rough carved 20 off"
+  "seed_table 4 5355 rough poured 20 off"
+  "0.02 4 1785 flat poured 20 off"
+  "0.006 4 1785 rough poured 20 off"
+  "seed_table 8 7141 flat poured 20 off"
 )
-done_already() {  # contact box grains floor seed prep start
-  [[ -f "$results" ]] && awk -F, -v c="$1" -v b="$2" -v n="$3" -v f="$4" -v s="$5" -v p="$6" -v t="$7" \
-    'NR > 1 && $1 == c && $2 + 0 == b + 0 && $3 == n && $4 == f && $5 == s && $18 == p && $19 + 0 == t + 0 { found = 1 } END { exit !found }' "$results"
+done_already() {  # contact box grains floor seed prep start sleep
+  [[ -f "$results" ]] && awk -F, -v c="$1" -v b="$2" -v n="$3" -v f="$4" -v s="$5" -v p="$6" -v t="$7" -v z="$8" \
+    'NR > 1 && $1 == c && $2 + 0 == b + 0 && $3 == n && $4 == f && $5 == s && $18 == p && $19 + 0 == t + 0 && ($20 == "" ? "off" : $20) == z { found = 1 } END { exit !found }' "$results"
 }
 running=0
 for cfg in "${configs[@]}"; do
   [[ -n "$filter" && "$cfg" != *"$filter"* ]] && continue
-  read -r contact box count floor prep start <<<"$cfg"
+  read -r contact box count floor prep start sleep <<<"$cfg"
   for seed in $seeds; do
-    if done_already "$contact" "$box" "$count" "$floor" "$seed" "$prep" "$start"; then continue; fi
-    log="$logs/${contact}_${box}m_${count}_${floor}_${prep}_from${start}_s${seed}.log"
+    if done_already "$contact" "$box" "$count" "$floor" "$seed" "$prep" "$start" "$sleep"; then continue; fi
+    log="$logs/${contact}_${box}m_${count}_${floor}_${prep}_from${start}_sleep-${sleep}_s${seed}.log"
     echo "failure_angle: $cfg seed $seed -> $log" >&2
     "$tool" contact="$contact" box="$box" count="$count" floor="$floor" seed="$seed" prep="$prep" start="$start" \
-      out="$results" cache="$root/out/failure_angle_beds" >"$log" 2>&1 &
+      sleep="$sleep" out="$results" cache="$root/out/failure_angle_beds" >"$log" 2>&1 &
     running=$((running + 1))
     if (( running >= jobs )); then wait -n; running=$((running - 1)); fi
   done

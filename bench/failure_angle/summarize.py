@@ -13,7 +13,8 @@ path = sys.argv[1] if len(sys.argv) > 1 else "bench/failure_angle/results.csv"
 groups = OrderedDict()
 with open(path) as f:
     for r in csv.DictReader(f):
-        key = (r["contact"], r["box_m"], r["grains"], r["floor"], r.get("prep") or "poured", r.get("start_deg") or "0")
+        key = (r["contact"], r["box_m"], r["grains"], r["floor"], r.get("prep") or "poured", r.get("start_deg") or "0",
+               r.get("sleep") or "off")
         groups.setdefault(key, []).append(r)
 
 
@@ -29,11 +30,11 @@ def stat(rows, col):
     return txt + (f" ({miss} not reached)" if miss else "")
 
 
-print("| contact | box (m) | grains | depth (m) | floor | preparation | porosity | coordination | seeds | 2 % moved (deg) | 10 % (deg) | 50 % (deg) | wall (s, mean) |")
-print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-for (c, box, n, floor, prep, start), rows in groups.items():
+print("| contact | box (m) | grains | depth (m) | floor | preparation | active set | porosity | coordination | seeds | 2 % moved (deg) | 10 % (deg) | 50 % (deg) | wall (s, mean) |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+for (c, box, n, floor, prep, start, sleep), rows in groups.items():
     mean = lambda col: sum(float(r[col]) for r in rows) / len(rows)
     seeds = ",".join(r["seed"] for r in rows)
     print(f"| {c} | {box} | {n} | {mean('depth_m'):.2f} | {floor} | {prep}{'' if start in ('0', '') else f' (fast to {start} deg)'} | "
-          f"{mean('porosity'):.3f} | {mean('coordination'):.2f} | {seeds} | {stat(rows, 'deg_2pct')} | "
+          f"{sleep} | {mean('porosity'):.3f} | {mean('coordination'):.2f} | {seeds} | {stat(rows, 'deg_2pct')} | "
           f"{stat(rows, 'deg_10pct')} | {stat(rows, 'deg_50pct')} | {mean('wall_s'):.0f} |")
