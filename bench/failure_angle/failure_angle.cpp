@@ -29,6 +29,7 @@
 #include <map>
 #include <string>
 
+#include "bench/active_set_variants.hpp"
 #include "bench/bench_args.hpp"
 #include "components/dem/bed_builder.hpp"
 #include "components/dem/dem_system.hpp"
@@ -136,20 +137,11 @@ int main(int argc, char** argv) {
   s.reset_clock(0.0);
   s.mark_reference();
   if (a.at("sleep") != "off") {
-    ActiveSet act;
-    act.sleep_speed = 1e-7;
-    act.sleep_checks = 5;
-    act.check_interval = 10;
-    if (a.at("sleep") == "coarse") {
-      act.sleep_acceleration = 5e-4;
-      act.wake_acceleration = 2e-3;
-    } else if (a.at("sleep") == "fine") {
-      act.sleep_acceleration = 1e-4;
-      act.wake_acceleration = 4e-4;
-    } else {
+    if (a.at("sleep") != "coarse" && a.at("sleep") != "fine") {
       std::fprintf(stderr, "failure_angle: sleep=%s: use off, coarse or fine\n", a.at("sleep").c_str());
       return 2;
     }
+    const ActiveSet act = a.at("sleep") == "coarse" ? bench::sleeping_coarse() : bench::sleeping_fine();
     s.set_active_set(act);
   }
   s.set_acceleration([=](double t) {

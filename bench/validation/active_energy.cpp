@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "bench/active_set_variants.hpp"
 #include "bench/bench_args.hpp"
 #include "components/dem/dem_system.hpp"
 #include "framework/angles.hpp"
@@ -27,12 +28,8 @@ int main(int argc, char** argv) {
     const double th = slope * std::min(1.0, t / T);
     return Vec3(g * std::sin(th), 0.0, -g * std::cos(th));
   });
-  ActiveSet act;
-  act.sleep_speed = bench::number(tool, a, "speed");
-  act.sleep_acceleration = bench::number(tool, a, "rest");
-  act.wake_acceleration = bench::number(tool, a, "wake");
-  act.sleep_checks = 5;
-  act.check_interval = 10;
+  const ActiveSet act = bench::sleeping(bench::number(tool, a, "rest"), bench::number(tool, a, "wake"),
+                                        bench::number(tool, a, "speed"));
   s.set_active_set(act);
   std::printf("t_s,asleep,kinetic_J,elastic_J,growth_J,scale_J,growth_rel\n");
   try {

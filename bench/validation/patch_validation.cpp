@@ -25,6 +25,7 @@
 #include <map>
 #include <string>
 
+#include "bench/active_set_variants.hpp"
 #include "bench/bench_args.hpp"
 #include "components/dem/patch_protocol.hpp"
 #include "components/dem/resurfaced_area.hpp"
@@ -47,18 +48,6 @@ const bench::Args kDefaults = {  // KEY=VALUE arguments and their defaults
     {"cache", "out/validation/beds"}, {"work", "out/validation/work"}};
 
 double number(const bench::Args& a, const std::string& key) { return bench::number(kTool, a, key); }
-
-// The active set of the "active" variants: asleep below 1e-7 m/s and `rest` |g| of imbalance
-// at 5 checks 10 steps apart, woken above `wake` |g|.
-ActiveSet sleeping(double rest, double wake) {
-  ActiveSet a;
-  a.sleep_speed = 1e-7;
-  a.sleep_acceleration = rest;
-  a.wake_acceleration = wake;
-  a.sleep_checks = 5;
-  a.check_interval = 10;
-  return a;
-}
 
 }  // namespace
 
@@ -94,12 +83,12 @@ int main(int argc, char** argv) {
     // Island sleeping in every stage. A grain sleeps below 1e-7 m/s (a sleeper that would have
     // crept at that speed misses 2 mm in 6 h, against the 3 cm of "moved") and 5e-4 |g| of
     // imbalance; the drive wakes it after 2e-3 rad (0.11 deg) of change.
-    P.active_set = sleeping(5e-4, 2e-3);
+    P.active_set = bench::sleeping_coarse();
   } else if (variant == "active_fine") {
     // The same with a 5x finer rest test and drive wake (4e-4 rad, 0.023 deg): on the first
     // near-failure bed "active" moved 30 grains against the full run's 7, and a sleeper holding
     // its contact forces through 0.11 deg of drive change was the first suspect.
-    P.active_set = sleeping(1e-4, 4e-4);
+    P.active_set = bench::sleeping_fine();
   } else if (variant == "half_box") {
     P.params.Lx = P.params.Ly = 0.5 * P.params.Lx;
     P.bed.count = P.bed.count / 4;
