@@ -87,6 +87,10 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "failure_angle: floor=%s: use flat or rough\n", a.at("floor").c_str());
     return 2;
   }
+  if (a.at("sleep") != "off" && a.at("sleep") != "coarse" && a.at("sleep") != "fine") {
+    std::fprintf(stderr, "failure_angle: sleep=%s: use off, coarse or fine\n", a.at("sleep").c_str());
+    return 2;
+  }
   spec.stage_gravity.back() = g;
   try {
     spec.preparation = parse_bed_preparation(a.at("prep"));
@@ -137,10 +141,6 @@ int main(int argc, char** argv) {
   s.reset_clock(0.0);
   s.mark_reference();
   if (a.at("sleep") != "off") {
-    if (a.at("sleep") != "coarse" && a.at("sleep") != "fine") {
-      std::fprintf(stderr, "failure_angle: sleep=%s: use off, coarse or fine\n", a.at("sleep").c_str());
-      return 2;
-    }
     const ActiveSet act = a.at("sleep") == "coarse" ? bench::sleeping_coarse() : bench::sleeping_fine();
     s.set_active_set(act);
   }
