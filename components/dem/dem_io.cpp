@@ -54,7 +54,7 @@ struct Reader {
   std::size_t pos = 0;
   std::string path;
   void need(std::size_t n) {
-    if (pos + n > buf.size())
+    if (n > buf.size() - pos)  // pos <= size always; this form cannot overflow
       throw DemFileError("DEM bed file " + path + ": truncated payload at byte " +
                          std::to_string(pos));
   }
@@ -72,7 +72,9 @@ struct Reader {
     if (expect != SIZE_MAX && n != expect)
       throw DemFileError("DEM bed file " + path + ": array of " + std::to_string(n) +
                          " entries where " + std::to_string(expect) + " were expected");
-    need(n * sizeof(T));
+    if (n > (buf.size() - pos) / sizeof(T))  // before the product, which could wrap
+      throw DemFileError("DEM bed file " + path + ": array of " + std::to_string(n) +
+                         " entries runs past the payload at byte " + std::to_string(pos));
     v.resize(n);
     std::memcpy(v.data(), buf.data() + pos, n * sizeof(T));
     pos += n * sizeof(T);
@@ -190,6 +192,16 @@ DemSystem DemSystem::load(const std::string& path) {
   if (ver < 1 || ver > kVersion)
     throw DemFileError("DEM bed file " + path + ": version " + std::to_string(ver) +
                        ", this build reads versions 1 to " + std::to_string(kVersion));
+  // The header's size is checked against the file before anything is allocated from it.
+  const auto header_end = f.tellg();
+  f.seekg(0, std::ios::end);
+  const auto file_end = f.tellg();
+  f.seekg(header_end);
+  if (header_end < 0 || file_end < header_end ||
+      size != static_cast<std::uint64_t>(file_end - header_end))
+    throw DemFileError("DEM bed file " + path + ": header says " + std::to_string(size) +
+                       " payload bytes, the file holds " +
+                       std::to_string(static_cast<long long>(file_end - header_end)));
   std::vector<char> buf(size);
   f.read(buf.data(), static_cast<std::streamsize>(size));
   if (!f || static_cast<std::uint64_t>(f.gcount()) != size)

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -200,6 +201,28 @@ TEST(DemEngine, BedFileErrorsAreClear) {
   }
   std::remove(path.c_str());
   EXPECT_THROW(DemSystem::load(path), DemFileError);  // now missing
+}
+
+// A header that claims more payload than the file holds is refused before anything is
+// allocated from it (fuzz finding: a claimed 0x7e00000009 bytes asked the allocator for 138 TB).
+TEST(DemEngine, BedHeaderSizeBeyondTheFileIsRefusedBeforeAllocating) {
+  DemSystem s = falling_column(50);
+  const std::string path = ::testing::TempDir() + "dem_huge_header.bin";
+  s.save(path);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(16 + 4);  // magic, version, then the uint64 payload size
+    const std::uint64_t claimed = 0x7e0000000950ull;
+    f.write(reinterpret_cast<const char*>(&claimed), sizeof claimed);
+  }
+  try {
+    DemSystem::load(path);
+    FAIL() << "a header beyond the file was accepted";
+  } catch (const DemFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("header says 138538465102160 payload bytes"), std::string::npos)
+        << e.what();
+  }
+  std::remove(path.c_str());
 }
 
 // A colliding pair drifting across x = Lx while in contact: after the wrap the contact (and
