@@ -15,6 +15,9 @@
 //     sleep=off|coarse|fine [off]   the active set of patch_validation's "active" (sleep below
 //       1e-7 m/s and 5e-4 |g|, wake at 2e-3 |g|) or "active_fine" (1e-4, 4e-4) variants
 //     cache=<folder for built beds> [out/failure_angle_beds]
+//     trace=<csv> []  trace_every=<s> [10]   the energy account every trace_every s of the tilt
+//       (what the engine's energy check compares, and the active set's tally); the trajectory
+//       is the same as without it (the step grid does not depend on where advance_to stops)
 //
 // Prints a line per 0.5 deg (tilt, moved fraction, kinetic energy / (M g R_min)) and at the
 // end the tilt at which the moved fraction first exceeded 2 %, 10 % and 50 %. Time per run
@@ -47,7 +50,8 @@ const char* const kTool = "failure_angle";
 const bench::Args kDefaults = {
     {"contact", "seed_table"}, {"box", "4"}, {"count", "1785"}, {"seed", "1"}, {"g", "1e-4"}, {"floor", "flat"},
     {"rate", "10"}, {"max", "50"}, {"threshold", "0.5"}, {"out", ""}, {"cache", "out/failure_angle_beds"},
-    {"prep", "poured"}, {"pile", "11000"}, {"start", "0"}, {"fast", "60"}, {"sleep", "off"}};
+    {"prep", "poured"}, {"pile", "11000"}, {"start", "0"}, {"fast", "60"}, {"sleep", "off"},
+    {"trace", ""}, {"trace_every", "10"}};
 
 double number(const bench::Args& a, const std::string& key) { return bench::number(kTool, a, key); }
 
@@ -159,9 +163,40 @@ int main(int argc, char** argv) {
   const double step_rad = deg_to_rad(0.5);
   std::printf("# deg moved_frac KE_over_MgRmin\n");
   std::string stopped;
+  std::FILE* trace = nullptr;
+  const double trace_every = number(a, "trace_every");
+  if (!a.at("trace").empty()) {
+    if (!(trace_every > 0)) {
+      std::fprintf(stderr, "failure_angle: trace_every=%g: need > 0 s\n", trace_every);
+      return 2;
+    }
+    trace = std::fopen(a.at("trace").c_str(), "w");
+    if (!trace) {
+      std::fprintf(stderr, "failure_angle: trace=%s: cannot write\n", a.at("trace").c_str());
+      return 2;
+    }
+    std::fprintf(trace, "t_s,deg,asleep,sleeps,touch_wakes,drive_wakes,restarts,last_restart_s,"
+                        "wake_kick_J,kinetic_J,elastic_J,work_J,growth_J,scale_J,growth_rel\n");
+  }
+  // Steps to `t`, writing a trace row every trace_every s on the way.
+  auto advance = [&](double t) {
+    if (!trace) return s.advance_to(t);
+    for (double next = (std::floor(s.time() / trace_every + 1e-9) + 1) * trace_every; ; next += trace_every) {
+      s.advance_to(std::min(next, t));
+      const auto& y = s.active_tally();
+      const double gr = s.energy_growth(), sc = s.energy_scale();
+      std::fprintf(trace, "%.2f,%.4f,%zu,%lld,%lld,%lld,%lld,%.2f,%.4e,%.6e,%.6e,%.6e,%.4e,%.6e,%.5f\n", s.time(),
+                   rad_to_deg(tilt_at(s.time())), s.asleep_count(), static_cast<long long>(y.sleeps),
+                   static_cast<long long>(y.touch_wakes), static_cast<long long>(y.drive_wakes),
+                   static_cast<long long>(y.account_restarts), y.last_restart_time, y.wake_kick_energy,
+                   s.kinetic_energy(), s.elastic_energy(), s.external_work(), gr, sc, gr / sc);
+      std::fflush(trace);
+      if (next >= t) break;
+    }
+  };
   try {
     for (double th = step_rad; th <= max_rad + 1e-12; th += step_rad) {
-      s.advance_to(time_of(th));
+      advance(time_of(th));
       std::size_t moved = 0;
       for (std::size_t i = 0; i < s.size(); ++i)
         if (!s.particles().frozen[i] && s.displacement(i).norm() > threshold * s.radius(i)) ++moved;
@@ -177,6 +212,7 @@ int main(int argc, char** argv) {
     stopped = e.what();
     std::printf("# stopped: %s\n", e.what());
   }
+  if (trace) std::fclose(trace);
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::printf("# failure angle (moved > %.2g R): 2 %% at %.2f deg, 10 %% at %.2f deg, 50 %% at %.2f deg; "
               "%.0f s wall (bed %.0f s)\n",

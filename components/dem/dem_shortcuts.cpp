@@ -111,7 +111,7 @@ void DemSystem::wake_touched_sleepers() {
     woken.push_back(sleeper);
   }
   for (std::size_t k : woken)
-    if (asleep_[k]) wake(k);  // (a sleeper may be listed twice)
+    if (asleep_[k]) wake(k), ++tally_.touch_wakes;  // (a sleeper may be listed twice)
 }
 
 void DemSystem::wake(std::size_t k) {
@@ -128,6 +128,8 @@ void DemSystem::wake(std::size_t k) {
   p_.wx[k] += hI * p_.tx[k];
   p_.wy[k] += hI * p_.ty[k];
   p_.wz[k] += hI * p_.tz[k];
+  tally_.wake_kick_energy += 0.5 * p_.mass[k] * (p_.vx[k] * p_.vx[k] + p_.vy[k] * p_.vy[k] + p_.vz[k] * p_.vz[k]) +
+                             0.5 * p_.inertia[k] * (p_.wx[k] * p_.wx[k] + p_.wy[k] * p_.wy[k] + p_.wz[k] * p_.wz[k]);
 }
 
 void DemSystem::update_active_set() {
@@ -151,7 +153,7 @@ void DemSystem::update_active_set() {
   for (std::size_t k = 0; k < n; ++k) {
     if (p_.lofted[k] || p_.frozen[k]) continue;
     if (asleep_[k]) {
-      if (imbalance_of(p_, k, g_last_, sgx_, sgy_, sgz_) > active_.wake_acceleration * g) wake(k);
+      if (imbalance_of(p_, k, g_last_, sgx_, sgy_, sgz_) > active_.wake_acceleration * g) wake(k), ++tally_.drive_wakes;
     } else {
       rest_checks_[k] = rests_now(k) ? rest_checks_[k] + 1 : 0;
       if (rest_checks_[k] >= active_.sleep_checks) {
@@ -159,13 +161,18 @@ void DemSystem::update_active_set() {
         p_.vx[k] = p_.vy[k] = p_.vz[k] = p_.wx[k] = p_.wy[k] = p_.wz[k] = 0;
         pvx_[k] = pvy_[k] = pvz_[k] = pwx_[k] = pwy_[k] = pwz_[k] = 0;
         slept = true;
+        ++tally_.sleeps;
       }
     }
     sleepers += asleep_[k];
   }
   slept_grain_steps_ += static_cast<std::int64_t>(sleepers) * active_.check_interval;
   // The sleepers' (tiny) kinetic energy left by fiat, not through the contacts.
-  if (slept) restart_energy_account();
+  if (slept) {
+    restart_energy_account();
+    ++tally_.account_restarts;
+    tally_.last_restart_time = t_;
+  }
 }
 
 std::size_t DemSystem::frozen_count() const {

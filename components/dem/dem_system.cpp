@@ -851,6 +851,11 @@ void DemSystem::check_energy() {
       << " J). The integration is unstable: use a smaller dt (steps_per_collision >= 30) "
       << "or a larger k_n (expected_speed). Now k_n = " << c_.k_n << " N/m, dt = " << c_.dt
       << " s.";
+    if (active_.enabled())
+      m << " Active set on: the account restarted " << tally_.account_restarts
+        << " times (grains fell asleep; last at t = " << tally_.last_restart_time << " s); "
+        << tally_.touch_wakes << " wakes by touch, " << tally_.drive_wakes
+        << " by the drive, whose half kicks gave " << tally_.wake_kick_energy << " J.";
     throw DemStabilityError(m.str());
   }
 }

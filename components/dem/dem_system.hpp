@@ -190,6 +190,16 @@ class DemSystem {
   /// Grain-steps not integrated because the grain slept, since construction (counted at each
   /// check as sleepers x check_interval): the active set's saving.
   std::int64_t slept_grain_steps() const { return slept_grain_steps_; }
+  /// What the active set did since construction or load (diagnostics; not in checkpoints).
+  struct ActiveTally {
+    std::int64_t sleeps = 0;            ///< grains put to sleep
+    std::int64_t touch_wakes = 0;       ///< woken by a touching grain that moves or pushes
+    std::int64_t drive_wakes = 0;       ///< woken at a check, out of balance
+    std::int64_t account_restarts = 0;  ///< energy-account restarts (a sleep zeroes velocities)
+    double last_restart_time = 0;       ///< s, the latest of those restarts
+    double wake_kick_energy = 0;        ///< J, kinetic energy the wakes' half kicks gave
+  };
+  const ActiveTally& active_tally() const { return tally_; }
   /// Simulated time skipped by the quiescent-skip shortcut since construction, s.
   double skipped_time() const { return skipped_time_; }
   /// How far the bed is from rest (QuiescentSkip): the fastest grain and the median imbalance.
@@ -273,6 +283,7 @@ class DemSystem {
   std::vector<std::uint8_t> asleep_;       // 1: asleep (active set); in checkpoints
   std::vector<std::int32_t> rest_checks_;  // consecutive checks at rest; in checkpoints
   std::int64_t slept_grain_steps_ = 0;
+  ActiveTally tally_;
   std::vector<std::size_t> woken_;  // wake_touched_sleepers: this step's wakes (scratch)
   /// One check of the active set: rest tests, the drive's wakes, then sleeps.
   void update_active_set();

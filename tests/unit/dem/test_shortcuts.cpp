@@ -340,6 +340,14 @@ TEST(ActiveSet, SleepWakeCyclesKeepTheEnergyAccount) {
   ASSERT_GT(peak_asleep, fast.size() / 2) << "the cycles need sleepers";
   ASSERT_GT(wakes, fast.size()) << "the cycles need wakes";
   EXPECT_LT(worst_fast, std::max(2.0 * worst_full, 0.01));
+  // The engine's tally sees every wake (the samples above see those that outlast 0.05 s), and
+  // a grain wakes only after it slept.
+  const auto& y = fast.active_tally();
+  EXPECT_GE(y.touch_wakes + y.drive_wakes, static_cast<std::int64_t>(wakes));
+  EXPECT_GE(y.sleeps, y.touch_wakes + y.drive_wakes);
+  EXPECT_GT(y.account_restarts, 0);
+  EXPECT_GT(y.wake_kick_energy, 0.0);
+  EXPECT_EQ(full.active_tally().sleeps, 0);
 }
 
 TEST(ActiveSet, ResumesBitIdenticallyAndDoesNotDependOnTheThreadCount) {
