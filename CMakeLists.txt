@@ -95,21 +95,32 @@ target_link_libraries(tidesurf_framework PUBLIC Eigen3::Eigen yaml-cpp OpenMP::O
 # The family graph: the families each one may include and links (PUBLIC, for their usage
 # requirements). It has no cycle. The test `family_includes` (tests/family_graph/) fails when a
 # family includes a header of a family outside its closure here.
-set(TIDESURF_FAMILIES ephemeris body gravity spin surface dem output resurfacing)
-set(TIDESURF_FAMILY_DEPS_ephemeris "")
+# `channels` holds only descriptors of channels read across the graph (header-only, framework
+# types): a family depends on it instead of on the family that produces what it reads.
+set(TIDESURF_FAMILIES channels ephemeris body gravity spin surface dem output resurfacing)
+set(TIDESURF_FAMILY_DEPS_channels "")
+set(TIDESURF_FAMILY_DEPS_ephemeris channels)
 set(TIDESURF_FAMILY_DEPS_body "")
-set(TIDESURF_FAMILY_DEPS_gravity body)
-set(TIDESURF_FAMILY_DEPS_spin body)
-set(TIDESURF_FAMILY_DEPS_surface body)
+set(TIDESURF_FAMILY_DEPS_gravity body channels)
+set(TIDESURF_FAMILY_DEPS_spin body channels)
+set(TIDESURF_FAMILY_DEPS_surface body channels)
 set(TIDESURF_FAMILY_DEPS_dem surface)
-set(TIDESURF_FAMILY_DEPS_output body surface)
-set(TIDESURF_FAMILY_DEPS_resurfacing body dem output surface)
+set(TIDESURF_FAMILY_DEPS_output body channels surface)
+set(TIDESURF_FAMILY_DEPS_resurfacing body channels dem output surface)
 
 include(cmake/family_graph.cmake)  # tidesurf_family_closure()
 
 set(TIDESURF_COMPONENT_LIBS "")
 foreach(family IN LISTS TIDESURF_FAMILIES)
   file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/components/${family}/*.cpp)
+  if(NOT _src)  # a header-only family (channels): nothing to compile or to link into the binary
+    add_library(tidesurf_${family} INTERFACE)
+    target_link_libraries(tidesurf_${family} INTERFACE tidesurf_framework)
+    foreach(dep IN LISTS TIDESURF_FAMILY_DEPS_${family})
+      target_link_libraries(tidesurf_${family} INTERFACE tidesurf_${dep})
+    endforeach()
+    continue()
+  endif()
   add_library(tidesurf_${family} OBJECT ${_src})
   tidesurf_library_code(tidesurf_${family})
   target_link_libraries(tidesurf_${family} PUBLIC tidesurf_framework SUNDIALS::cvode

@@ -74,8 +74,8 @@ FieldAtPoints field_at_points(const std::string& scenario_path, LoadOptions load
   load.out_dir = probe->context.out_dir;
   auto sc = Scenario::load(scenario_path, load);
   initialize_scenario(*sc);
-  auto field = sc->bus.input<GravityFieldPtr>("body.gravity_field", "field").value();
-  auto body = sc->bus.input<BodyModelPtr>("body.model", "field").value();
+  auto field = sc->bus.input(ChannelRef(channels::body_gravity_field), "field").value();
+  auto body = sc->bus.input(ChannelRef(channels::body_model), "field").value();
 
   const Mat3& R = body->rotation_input_to_body;
   std::vector<Vec3> body_points = points;

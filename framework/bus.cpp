@@ -2,10 +2,10 @@
 
 namespace tidesurf {
 
-void Bus::declare(const std::string& name, const std::string& type, const std::string& producer,
+void Bus::declare(const std::string& name, ValueType type, const std::string& producer,
                   std::vector<std::string> columns) {
   if (channels_.count(name)) throw RunError("internal: channel '" + name + "' declared twice");
-  Channel c;
+  BusChannel c;
   c.name = name;
   c.type = type;
   c.producer = producer;
@@ -13,13 +13,13 @@ void Bus::declare(const std::string& name, const std::string& type, const std::s
   channels_.emplace(name, std::move(c));
 }
 
-const Channel& Bus::channel(const std::string& name) const {
+const BusChannel& Bus::channel(const std::string& name) const {
   auto it = channels_.find(name);
   if (it == channels_.end()) throw RunError("internal: no channel '" + name + "' on the bus");
   return it->second;
 }
 
-Channel& Bus::slot(const std::string& name) {
+BusChannel& Bus::slot(const std::string& name) {
   auto it = channels_.find(name);
   if (it == channels_.end()) throw RunError("internal: no channel '" + name + "' on the bus");
   return it->second;

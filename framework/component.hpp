@@ -20,14 +20,38 @@
 
 namespace tidesurf {
 
-/// A port: a channel a component reads or writes, under its default channel name.
+/// A port: a channel a component reads or writes, under its default channel name. Built from
+/// the channel's descriptor, so its name, type, unit and columns are written once; a reader may
+/// say what it uses the channel for instead of the channel's own text.
 struct Port {
-  std::string channel;              ///< default channel name, e.g. "earth.position"
-  std::string type;                 ///< ChannelType name, e.g. "Vec3"; "*" accepts any
+  std::string channel;              ///< default channel name (the descriptor's, e.g. earth.position)
+  ValueType type;                   ///< default: any type (a reader printed as "*")
   std::string unit;                 ///< SI unit of the value ("m", "rad/s", "1")
   std::string description;
   bool optional = false;            ///< inputs only: the component works without it
   std::vector<std::string> columns; ///< outputs: CSV column names (x_m, y_m, z_m)
+
+  template <class T>
+  static Port writes(const Channel<T>& c) {
+    Port p = reads(c);
+    for (const char* col : c.columns)
+      if (col) p.columns.push_back(col);
+    return p;
+  }
+  template <class T>
+  static Port reads(const Channel<T>& c, const std::string& use = "") {
+    return {c.name, ValueType::of<T>(), c.unit, use.empty() ? c.text : use, false, {}};
+  }
+  template <class T>
+  static Port reads_optional(const Channel<T>& c, const std::string& use = "") {
+    Port p = reads(c, use);
+    p.optional = true;
+    return p;
+  }
+  /// A channel named at run time, of any type (the CSV writer checks what it can write).
+  static Port reads_any(const std::string& channel, const std::string& use) {
+    return {channel, ValueType(), "", use, false, {}};
+  }
 };
 
 /// What a run shares with every component.
@@ -98,6 +122,11 @@ class Component {
   const RunContext& context() const { return ctx_; }
   /// The channel a port is bound to (after `ports:` rebinding in the scenario).
   std::string channel(const std::string& default_name) const;
+  /// A descriptor bound to that channel, for Bus::publish and Bus::input.
+  template <class T>
+  ChannelRef<T> channel(const Channel<T>& c) const {
+    return ChannelRef<T>(c, channel(std::string(c.name)));
+  }
 
   // Set by the registry when the component is created.
   void set_identity(std::string name, std::string type,

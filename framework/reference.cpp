@@ -43,7 +43,7 @@ void port_rows_text(std::ostringstream& out, const char* title, const std::vecto
   if (ports.empty()) return;
   out << title << "\n";
   for (const auto& p : ports)
-    out << "  " << p.channel << " : " << p.type << " [" << p.unit << "]" << (p.optional ? " (optional)" : "") << "  "
+    out << "  " << p.channel << " : " << p.type.name() << " [" << p.unit << "]" << (p.optional ? " (optional)" : "") << "  "
         << p.description << "\n";
 }
 
@@ -67,7 +67,7 @@ void port_table_md(std::ostringstream& out, const char* title, const std::vector
   if (ports.empty()) return;
   out << "\n" << title << "\n\n| channel | type | unit | description |\n|---|---|---|---|\n";
   for (const auto& p : ports)
-    out << "| `" << p.channel << "` | " << p.type << " | " << p.unit << " | " << md_escape(p.description)
+    out << "| `" << p.channel << "` | " << p.type.name() << " | " << p.unit << " | " << md_escape(p.description)
         << (p.optional ? " (optional)" : "") << " |\n";
 }
 

@@ -413,13 +413,15 @@ void Scenario::resolve() {
         if (in.optional) continue;
         std::vector<std::string> can = reg.producers_of(in.channel);
         throw InputError(nodes[i].where, "'" + nodes[i].name + "' (" + nodes[i].type + ") needs channel '" + in.channel +
-                                             "' (" + in.type + "), which no component produces" +
+                                             "' (" + in.type.name() + "), which no component produces" +
                                              (can.empty() ? std::string() : "; add one of: " + join(can)));
       }
       const Port& out = *it->second.second;
-      if (in.type != "*" && out.type != in.type)
-        throw InputError(nodes[i].where, "'" + nodes[i].name + "' reads '" + in.channel + "' as " + in.type + " but '" +
-                                             nodes[it->second.first].name + "' produces it as " + out.type);
+      // Ports come from descriptors, so only a `ports:` rebinding can pair two types.
+      if (!in.type.any() && out.type != in.type)
+        throw InputError(nodes[i].where, "'" + nodes[i].name + "' reads '" + in.channel + "' as " + in.type.name() +
+                                             " but '" + nodes[it->second.first].name + "' produces it as " +
+                                             out.type.name());
       deps[i].push_back(it->second.first);
       stack.push_back(it->second.first);
     }
@@ -469,12 +471,12 @@ std::string Scenario::plan(const std::vector<int>& cores) const {
     out << "  " << k++ << ". " << n.name << " (" << n.type << ")" << (n.requested ? "  [output]" : "") << "\n";
     for (const auto& in : n.inputs) {
       if (!bus.has(in.channel)) {
-        out << "       reads  " << in.channel << " : " << in.type << "  (optional, not produced)\n";
+        out << "       reads  " << in.channel << " : " << in.type.name() << "  (optional, not produced)\n";
         continue;
       }
-      out << "       reads  " << in.channel << " : " << in.type << "  <- " << bus.channel(in.channel).producer << "\n";
+      out << "       reads  " << in.channel << " : " << in.type.name() << "  <- " << bus.channel(in.channel).producer << "\n";
     }
-    for (const auto& o : n.outputs) out << "       writes " << o.channel << " : " << o.type << " [" << o.unit << "]\n";
+    for (const auto& o : n.outputs) out << "       writes " << o.channel << " : " << o.type.name() << " [" << o.unit << "]\n";
     if (n.component)
       for (const auto& line : n.component->plan(cores)) out << "       " << line << "\n";
   }

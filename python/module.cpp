@@ -115,7 +115,7 @@ py::list ports(const std::vector<Port>& list) {
   for (const auto& p : list) {
     py::dict d;
     d["channel"] = p.channel;
-    d["type"] = p.type;
+    d["type"] = p.type.name();
     d["unit"] = p.unit;
     d["text"] = p.description;
     d["optional"] = p.optional;

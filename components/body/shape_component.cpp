@@ -32,8 +32,7 @@ ComponentInfo ShapeComponent::info() {
             "Accept facets that cross other facets instead of rejecting the mesh (volume and inertia are then not "
             "a solid's).");
   p.choice("index_base", {"auto", "0", "1"}, "auto", "Facet index base of the file (auto: detected and reported).");
-  i.outputs = {{"body.model", "BodyModel", "-",
-                "Mesh in the body frame, mass, inertia (body frame), facet centroids, outward normals, areas", false, {}}};
+  i.outputs = {Port::writes(channels::body_model)};
   return i;
 }
 
@@ -41,8 +40,8 @@ ShapeComponent::ShapeComponent(const Parameters& params, const RunContext& ctx) 
 
 void ShapeComponent::connect(Bus& bus) {
   signal_ = std::make_shared<ConstantSignal<BodyModelPtr>>(nullptr);
-  bus.publish<BodyModelPtr>(channel("body.model"), name(), signal_);
-  bus.set_origin(channel("body.model"), params_.string("file"));
+  bus.publish(channel(channels::body_model), name(), signal_);
+  bus.set_origin(channel(channels::body_model).name, params_.string("file"));
 }
 
 void ShapeComponent::initialize(double) {

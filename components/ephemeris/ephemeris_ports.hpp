@@ -3,6 +3,7 @@
 
 #include <vector>
 
+#include "components/channels/shared_channels.hpp"
 #include "framework/component.hpp"
 #include "framework/math.hpp"
 #include "framework/parameters.hpp"
@@ -19,14 +20,8 @@ inline void declare_earth_gm(ParameterSet& p) {
 }
 
 inline std::vector<Port> ephemeris_outputs() {
-  return {
-      {"earth.position", "Vec3", "m", "Earth's centre relative to the asteroid's centre, inertial frame", false,
-       {"x_m", "y_m", "z_m"}},
-      {"earth.velocity", "Vec3", "m/s", "Earth's velocity relative to the asteroid, inertial frame", false,
-       {"vx_mps", "vy_mps", "vz_mps"}},
-      {"earth.distance", "Scalar", "m", "|earth.position|", false, {"distance_m"}},
-      {"earth.gm", "Scalar", "m^3/s^2", "Earth's GM (constant), for the tide and the torque", false, {"gm_m3ps2"}},
-  };
+  return {Port::writes(channels::earth_position), Port::writes(channels::earth_velocity),
+          Port::writes(channels::earth_distance), Port::writes(channels::earth_gm)};
 }
 
 }  // namespace tidesurf

@@ -77,10 +77,10 @@ void HyperbolaEphemeris::connect(Bus& bus) {
   position_ = std::make_shared<FunctionSignal<Vec3>>([state](double t) { return state(t).r; });
   velocity_ = std::make_shared<FunctionSignal<Vec3>>([state](double t) { return state(t).v; });
   distance_ = std::make_shared<FunctionSignal<double>>([state](double t) { return state(t).r.norm(); });
-  bus.publish<Vec3>(channel("earth.position"), name(), position_);
-  bus.publish<Vec3>(channel("earth.velocity"), name(), velocity_);
-  bus.publish<double>(channel("earth.distance"), name(), distance_);
-  bus.publish<double>(channel("earth.gm"), name(), std::make_shared<ConstantSignal<double>>(orbit_.params().gm));
+  bus.publish(channel(channels::earth_position), name(), position_);
+  bus.publish(channel(channels::earth_velocity), name(), velocity_);
+  bus.publish(channel(channels::earth_distance), name(), distance_);
+  bus.publish(channel(channels::earth_gm), name(), std::make_shared<ConstantSignal<double>>(orbit_.params().gm));
 }
 
 void HyperbolaEphemeris::initialize(double) {

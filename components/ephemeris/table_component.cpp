@@ -48,11 +48,11 @@ void TableEphemeris::connect(Bus& bus) {
   position_ = std::make_shared<FunctionSignal<Vec3>>([this](double t) { return state(t).r; });
   velocity_ = std::make_shared<FunctionSignal<Vec3>>([this](double t) { return state(t).v; });
   distance_ = std::make_shared<FunctionSignal<double>>([this](double t) { return state(t).r.norm(); });
-  bus.publish<Vec3>(channel("earth.position"), name(), position_);
-  bus.publish<Vec3>(channel("earth.velocity"), name(), velocity_);
-  bus.publish<double>(channel("earth.distance"), name(), distance_);
-  bus.publish<double>(channel("earth.gm"), name(), std::make_shared<ConstantSignal<double>>(params_.real("gm")));
-  for (const char* c : {"earth.position", "earth.velocity", "earth.distance"})
+  bus.publish(channel(channels::earth_position), name(), position_);
+  bus.publish(channel(channels::earth_velocity), name(), velocity_);
+  bus.publish(channel(channels::earth_distance), name(), distance_);
+  bus.publish(channel(channels::earth_gm), name(), std::make_shared<ConstantSignal<double>>(params_.real("gm")));
+  for (const char* c : {channels::earth_position.name, channels::earth_velocity.name, channels::earth_distance.name})
     bus.set_origin(channel(c), "table " + params_.string("file"));
 }
 

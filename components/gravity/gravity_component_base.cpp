@@ -22,27 +22,22 @@ void GravityComponentBase::declare_common(ParameterSet& p) {
 }
 
 std::vector<Port> GravityComponentBase::gravity_inputs() {
-  return {{"body.model", "BodyModel", "-", "Shape and mass properties", false, {}}};
+  return {Port::reads(channels::body_model, "Shape and mass properties")};
 }
 
 std::vector<Port> GravityComponentBase::gravity_outputs() {
-  return {
-      {"body.gravity_field", "GravityField", "-", "The field, evaluable at any body-frame point", false, {}},
-      {"surface.gravity", "FacetVec3", "m/s^2", "Self-gravity acceleration at each facet centroid (a = grad U)", false,
-       {"gx_mps2", "gy_mps2", "gz_mps2"}},
-      {"surface.potential", "FacetScalar", "m^2/s^2", "Gravitational potential U > 0 at each facet centroid", false,
-       {"potential_m2ps2"}},
-  };
+  return {Port::writes(channels::body_gravity_field), Port::writes(channels::surface_gravity),
+          Port::writes(channels::surface_potential)};
 }
 
 void GravityComponentBase::connect(Bus& bus) {
-  body_ = bus.input<BodyModelPtr>(channel("body.model"), name());
+  body_ = bus.input(channel(channels::body_model), name());
   field_signal_ = std::make_shared<ConstantSignal<GravityFieldPtr>>(nullptr);
   gravity_signal_ = std::make_shared<ConstantSignal<FacetField<Vec3>>>(FacetField<Vec3>{});
   potential_signal_ = std::make_shared<ConstantSignal<FacetField<double>>>(FacetField<double>{});
-  bus.publish<GravityFieldPtr>(channel("body.gravity_field"), name(), field_signal_);
-  bus.publish<FacetField<Vec3>>(channel("surface.gravity"), name(), gravity_signal_);
-  bus.publish<FacetField<double>>(channel("surface.potential"), name(), potential_signal_);
+  bus.publish(channel(channels::body_gravity_field), name(), field_signal_);
+  bus.publish(channel(channels::surface_gravity), name(), gravity_signal_);
+  bus.publish(channel(channels::surface_potential), name(), potential_signal_);
 }
 
 namespace {

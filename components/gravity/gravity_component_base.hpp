@@ -3,6 +3,7 @@
 #pragma once
 
 #include "components/body/body_channels.hpp"
+#include "components/channels/shared_channels.hpp"
 #include "components/gravity/gravity_channels.hpp"
 #include "framework/component.hpp"
 

@@ -38,7 +38,7 @@ CsvWriter::CsvWriter(const Parameters& params, const RunContext& ctx) : Componen
 
 std::vector<Port> CsvWriter::inputs() const {
   std::vector<Port> ports;
-  for (const auto& c : channels_) ports.push_back({c, "*", "", "written to the CSV", false, {}});
+  for (const auto& c : channels_) ports.push_back(Port::reads_any(c, "written to the CSV"));
   return ports;
 }
 
@@ -51,24 +51,25 @@ void CsvWriter::connect(Bus& bus) {
   digits_ = static_cast<int>(params_.integer("digits"));
   header_ = {"t_s"};
   for (const auto& name : channels_) {
-    const Channel& ch = bus.channel(name);
+    const BusChannel& ch = bus.channel(name);
     auto columns = [&](std::vector<std::string> fallback) {
       return ch.columns.size() == fallback.size() ? ch.columns : fallback;
     };
     // Cells append the channel's values in SI; write_row converts and formats them.
     auto fmt = [](double v, std::vector<double>& row) { row.push_back(v); };
-    if (ch.type == "Scalar") {
+    // Any channel is accepted by name; what a row can hold is chosen by its declared type.
+    if (ch.type.is<double>()) {
       auto in = bus.input<double>(name, this->name());
       for (auto& c : columns({name})) header_.push_back(c);
       cells_.push_back([in, fmt](double t, std::vector<double>& row) { fmt(in.at(t), row); });
-    } else if (ch.type == "Vec3") {
+    } else if (ch.type.is<Vec3>()) {
       auto in = bus.input<Vec3>(name, this->name());
       for (auto& c : columns({name + "_x", name + "_y", name + "_z"})) header_.push_back(c);
       cells_.push_back([in, fmt](double t, std::vector<double>& row) {
         Vec3 v = in.at(t);
         for (int k = 0; k < 3; ++k) fmt(v[k], row);
       });
-    } else if (ch.type == "Quaternion") {
+    } else if (ch.type.is<Quat>()) {
       auto in = bus.input<Quat>(name, this->name());
       for (auto& c : columns({"q0", "q1", "q2", "q3"})) header_.push_back(c);
       cells_.push_back([in, fmt](double t, std::vector<double>& row) {
@@ -79,7 +80,7 @@ void CsvWriter::connect(Bus& bus) {
         fmt(q.z(), row);
       });
     } else {
-      params_.fail("channels", "channel '" + name + "' holds " + ch.type +
+      params_.fail("channels", "channel '" + name + "' holds " + ch.type.name() +
                                    " values, which a CSV row cannot hold; CSV takes Scalar, Vec3 or Quaternion channels");
     }
   }

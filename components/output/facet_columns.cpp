@@ -19,26 +19,26 @@ FacetColumn degrees(const std::string& name, const std::vector<double>& rad) {
 
 std::vector<Port> FacetColumnSource::ports() {
   return {
-      {"body.model", "BodyModel", "-", "Mesh, centroids, normals, areas", false, {}},
-      {"surface.slope", "FacetScalar", "rad", "Slope per facet", true, {}},
-      {"surface.gravity", "FacetVec3", "m/s^2", "Self-gravity at the centroids", true, {}},
-      {"surface.potential", "FacetScalar", "m^2/s^2", "Potential at the centroids", true, {}},
-      {"surface.slope_stats", "SlopeStatistics", "-", "Slope statistics over the window", true, {}},
-      {"surface.expected_resurfacing", "FacetScalar", "%", "Expected resurfaced fraction per facet", true, {}},
-      {"surface.slope_class", "FacetScalar", "1", "Slope class per facet (0 low, 1 mid, 2 high)", true, {}},
-      {"surface.regional_slope", "FacetScalar", "rad", "Area-weighted slope over the facet's k-ring", true, {}},
+      Port::reads(channels::body_model, "Mesh, centroids, normals, areas"),
+      Port::reads_optional(channels::surface_slope),
+      Port::reads_optional(channels::surface_gravity),
+      Port::reads_optional(channels::surface_potential),
+      Port::reads_optional(channels::surface_slope_stats),
+      Port::reads_optional(channels::surface_expected_resurfacing),
+      Port::reads_optional(channels::surface_slope_class),
+      Port::reads_optional(channels::surface_regional_slope),
   };
 }
 
 void FacetColumnSource::connect(Bus& bus, const std::string& reader, const Component& owner) {
-  body_ = bus.input<BodyModelPtr>(owner.channel("body.model"), reader);
-  slope_ = bus.input<FacetField<double>>(owner.channel("surface.slope"), reader);
-  potential_ = bus.input<FacetField<double>>(owner.channel("surface.potential"), reader);
-  gravity_ = bus.input<FacetField<Vec3>>(owner.channel("surface.gravity"), reader);
-  stats_ = bus.input<SlopeStatisticsPtr>(owner.channel("surface.slope_stats"), reader);
-  resurfacing_ = bus.input<FacetField<double>>(owner.channel("surface.expected_resurfacing"), reader);
-  slope_class_ = bus.input<FacetField<double>>(owner.channel("surface.slope_class"), reader);
-  regional_ = bus.input<FacetField<double>>(owner.channel("surface.regional_slope"), reader);
+  body_ = bus.input(owner.channel(channels::body_model), reader);
+  slope_ = bus.input(owner.channel(channels::surface_slope), reader);
+  potential_ = bus.input(owner.channel(channels::surface_potential), reader);
+  gravity_ = bus.input(owner.channel(channels::surface_gravity), reader);
+  stats_ = bus.input(owner.channel(channels::surface_slope_stats), reader);
+  resurfacing_ = bus.input(owner.channel(channels::surface_expected_resurfacing), reader);
+  slope_class_ = bus.input(owner.channel(channels::surface_slope_class), reader);
+  regional_ = bus.input(owner.channel(channels::surface_regional_slope), reader);
 }
 
 std::vector<FacetColumn> FacetColumnSource::columns(double t_start) const {

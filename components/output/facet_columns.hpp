@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "components/body/body_channels.hpp"
+#include "components/channels/shared_channels.hpp"
 #include "components/surface/surface_channels.hpp"
 #include "framework/component.hpp"
 

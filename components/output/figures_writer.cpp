@@ -37,9 +37,9 @@ ComponentInfo FiguresOutput::info() {
   p.path("script", "", "Plot script (default: scripts/plots/slope_figures.py of the tidesurf sources).").optional_value();
   p.boolean("required", "false", "Fail the run (exit 1) when the figures cannot be made, instead of warning.");
   i.inputs = {
-      {"body.model", "BodyModel", "-", "mesh and facet geometry", false, {}},
-      {"surface.slope", "FacetScalar", "rad", "slope at every sync time", false, {}},
-      {"surface.slope_stats", "SlopeStatistics", "-", "per-facet maximum slope change and its time", false, {}},
+      Port::reads(channels::body_model, "mesh and facet geometry"),
+      Port::reads(channels::surface_slope, "slope at every sync time"),
+      Port::reads(channels::surface_slope_stats, "per-facet maximum slope change and its time"),
   };
   i.is_output = true;
   return i;
@@ -55,9 +55,9 @@ FiguresOutput::FiguresOutput(const Parameters& params, const RunContext& ctx) : 
 }
 
 void FiguresOutput::connect(Bus& bus) {
-  body_ = bus.input<BodyModelPtr>(channel("body.model"), name());
-  slope_ = bus.input<FacetField<double>>(channel("surface.slope"), name());
-  stats_ = bus.input<SlopeStatisticsPtr>(channel("surface.slope_stats"), name());
+  body_ = bus.input(channel(channels::body_model), name());
+  slope_ = bus.input(channel(channels::surface_slope), name());
+  stats_ = bus.input(channel(channels::surface_slope_stats), name());
 }
 
 void FiguresOutput::initialize(double t0) {

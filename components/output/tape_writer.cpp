@@ -31,10 +31,10 @@ ComponentInfo TapeOutput::info() {
       "t = 0, Earth's direction in the body frame at t = 0) when body.attitude and earth.position are available.";
   i.parameters.string("file", "tape.bin", "Tape file name inside the run folder (metadata: same name, .json).");
   i.inputs = {
-      {"surface.acceleration", "FacetVec3", "m/s^2", "net acceleration at the facet centroids, body frame", false, {}},
-      {"body.model", "BodyModel", "-", "facet normals", false, {}},
-      {"body.attitude", "Quaternion", "1", "orientation metadata", true, {}},
-      {"earth.position", "Vec3", "m", "orientation metadata (Earth's direction in the body frame)", true, {}},
+      Port::reads(channels::surface_acceleration),
+      Port::reads(channels::body_model, "facet normals"),
+      Port::reads_optional(channels::body_attitude, "orientation metadata"),
+      Port::reads_optional(channels::earth_position, "orientation metadata (Earth's direction in the body frame)"),
   };
   i.is_output = true;
   return i;
@@ -53,11 +53,11 @@ std::vector<std::string> TapeOutput::output_files() const {
 }
 
 void TapeOutput::connect(Bus& bus) {
-  body_ = bus.input<BodyModelPtr>(channel("body.model"), name());
-  accel_ = bus.input<FacetField<Vec3>>(channel("surface.acceleration"), name());
-  attitude_ = bus.input<Quat>(channel("body.attitude"), name());
-  earth_ = bus.input<Vec3>(channel("earth.position"), name());
-  body_source_ = bus.channel(channel("body.model")).origin;
+  body_ = bus.input(channel(channels::body_model), name());
+  accel_ = bus.input(channel(channels::surface_acceleration), name());
+  attitude_ = bus.input(channel(channels::body_attitude), name());
+  earth_ = bus.input(channel(channels::earth_position), name());
+  body_source_ = bus.channel(channel(channels::body_model).name).origin;
   const std::string& f = params_.string("file");
   path_ = ctx_.out_dir + "/" + f;
   const auto dot = f.rfind('.');

@@ -8,6 +8,8 @@
 #include <vector>
 
 #include "components/body/body_channels.hpp"
+#include "components/channels/shared_channels.hpp"
+#include "components/surface/surface_channels.hpp"
 #include "components/surface/tape_format.hpp"
 #include "framework/component.hpp"
 

@@ -525,16 +525,11 @@ ComponentInfo ResurfacingStudy::info() {
       .optional_value();
   declare_patch_parameters(p);
   i.inputs = {
-      {"body.model", "BodyModel", "-", "Facet areas and normals", false, {}},
-      {"surface.acceleration", "FacetVec3", "m/s^2", "Net acceleration history (the units' drive)", false, {}},
-      {"surface.slope_stats", "SlopeStatistics", "-", "Initial slope and maximum change per facet", false, {}},
+      Port::reads(channels::body_model, "Facet areas and normals"),
+      Port::reads(channels::surface_acceleration, "Net acceleration history (the units' drive)"),
+      Port::reads(channels::surface_slope_stats, "Initial slope and maximum change per facet"),
   };
-  i.outputs = {
-      {"surface.expected_resurfacing", "FacetScalar", "%",
-       "Expected resurfaced fraction of each facet (a single run; NaN in a sweep's cases, whose maps follow the last case)",
-       false, {}},
-      {"surface.slope_class", "FacetScalar", "1", "0 low (< 15 deg), 1 mid, 2 high (> 30 deg); -1 lofting", false, {}},
-  };
+  i.outputs = {Port::writes(channels::surface_expected_resurfacing), Port::writes(channels::surface_slope_class)};
   i.is_output = true;
   i.after_sweep = &ResurfacingStudy::after_sweep;
   return i;
@@ -559,13 +554,13 @@ ResurfacingStudy::ResurfacingStudy(const Parameters& params, const RunContext& c
 }
 
 void ResurfacingStudy::connect(Bus& bus) {
-  body_ = bus.input<BodyModelPtr>(channel("body.model"), name());
-  accel_ = bus.input<FacetField<Vec3>>(channel("surface.acceleration"), name());
-  stats_ = bus.input<SlopeStatisticsPtr>(channel("surface.slope_stats"), name());
+  body_ = bus.input(channel(channels::body_model), name());
+  accel_ = bus.input(channel(channels::surface_acceleration), name());
+  stats_ = bus.input(channel(channels::surface_slope_stats), name());
   resurfacing_signal_ = std::make_shared<ConstantSignal<FacetField<double>>>(FacetField<double>{});
   class_signal_ = std::make_shared<ConstantSignal<FacetField<double>>>(FacetField<double>{});
-  bus.publish<FacetField<double>>(channel("surface.expected_resurfacing"), name(), resurfacing_signal_);
-  bus.publish<FacetField<double>>(channel("surface.slope_class"), name(), class_signal_);
+  bus.publish(channel(channels::surface_expected_resurfacing), name(), resurfacing_signal_);
+  bus.publish(channel(channels::surface_slope_class), name(), class_signal_);
 }
 
 // This orientation's facets (study_facets.vtp: the shape with area, slope, variation, |a0|,

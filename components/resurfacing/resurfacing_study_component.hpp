@@ -15,6 +15,7 @@
 #include <memory>
 
 #include "components/body/body_channels.hpp"
+#include "components/channels/shared_channels.hpp"
 #include "components/surface/surface_channels.hpp"
 #include "components/resurfacing/resurfacing_statistics.hpp"
 #include "framework/component.hpp"

@@ -79,22 +79,16 @@ void SpinComponentBase::declare_common(ParameterSet& p) {
 
 std::vector<Port> SpinComponentBase::common_inputs() {
   return {
-      {"body.model", "BodyModel", "-", "inertia tensor in the body frame", false, {}},
-      {"earth.position", "Vec3", "m", "Earth relative to the asteroid (torque; orbit plane at perigee)", false, {}},
-      {"earth.velocity", "Vec3", "m/s", "Earth's velocity relative to the asteroid (orbit plane at perigee)", false, {}},
-      {"earth.gm", "Scalar", "m^3/s^2", "Earth's GM for the torque", false, {}},
+      Port::reads(channels::body_model, "inertia tensor in the body frame"),
+      Port::reads(channels::earth_position, "Earth relative to the asteroid (torque; orbit plane at perigee)"),
+      Port::reads(channels::earth_velocity, "Earth's velocity relative to the asteroid (orbit plane at perigee)"),
+      Port::reads(channels::earth_gm, "Earth's GM for the torque"),
   };
 }
 
 std::vector<Port> SpinComponentBase::common_outputs() {
-  return {
-      {"body.attitude", "Quaternion", "1", "attitude quaternion inertial -> body (v_body = q v_inertial), scalar first",
-       false, {"q0", "q1", "q2", "q3"}},
-      {"body.omega", "Vec3", "rad/s", "angular velocity, body frame", false, {"wx_radps", "wy_radps", "wz_radps"}},
-      {"body.omega_dot", "Vec3", "rad/s^2", "angular acceleration, body frame (from Euler's equations)", false,
-       {"wdx_radps2", "wdy_radps2", "wdz_radps2"}},
-      {"body.spin_period", "Scalar", "s", "instantaneous spin period 2 pi/|omega|", false, {"period_s"}},
-  };
+  return {Port::writes(channels::body_attitude), Port::writes(channels::body_omega),
+          Port::writes(channels::body_omega_dot), Port::writes(channels::body_spin_period)};
 }
 
 OrientationChoice SpinComponentBase::orientation_from(const Parameters& p) {
@@ -140,20 +134,20 @@ SpinComponentBase::SpinComponentBase(const Parameters& params, const RunContext&
 SpinComponentBase::~SpinComponentBase() = default;
 
 void SpinComponentBase::connect(Bus& bus) {
-  body_ = bus.input<BodyModelPtr>(channel("body.model"), name());
-  earth_position_ = bus.input<Vec3>(channel("earth.position"), name());
-  earth_velocity_ = bus.input<Vec3>(channel("earth.velocity"), name());
-  earth_gm_ = bus.input<double>(channel("earth.gm"), name());
-  bus.publish<Quat>(channel("body.attitude"), name(),
-                    std::make_shared<PropagatorSignal<Quat>>(this, [](const SpinState& s) { return s.q; }));
-  bus.publish<Vec3>(channel("body.omega"), name(),
-                    std::make_shared<PropagatorSignal<Vec3>>(this, [](const SpinState& s) { return s.w; }));
-  bus.publish<Vec3>(channel("body.omega_dot"), name(),
-                    std::make_shared<PropagatorSignal<Vec3>>(this, [](const SpinState& s) { return s.w_dot; }));
-  bus.publish<double>(channel("body.spin_period"), name(), std::make_shared<PropagatorSignal<double>>(this, [](const SpinState& s) {
-                        const double w = s.w.norm();
-                        return w > 0.0 ? 2.0 * constants::pi / w : std::numeric_limits<double>::infinity();
-                      }));
+  body_ = bus.input(channel(channels::body_model), name());
+  earth_position_ = bus.input(channel(channels::earth_position), name());
+  earth_velocity_ = bus.input(channel(channels::earth_velocity), name());
+  earth_gm_ = bus.input(channel(channels::earth_gm), name());
+  bus.publish(channel(channels::body_attitude), name(),
+              std::make_shared<PropagatorSignal<Quat>>(this, [](const SpinState& s) { return s.q; }));
+  bus.publish(channel(channels::body_omega), name(),
+              std::make_shared<PropagatorSignal<Vec3>>(this, [](const SpinState& s) { return s.w; }));
+  bus.publish(channel(channels::body_omega_dot), name(),
+              std::make_shared<PropagatorSignal<Vec3>>(this, [](const SpinState& s) { return s.w_dot; }));
+  bus.publish(channel(channels::body_spin_period), name(), std::make_shared<PropagatorSignal<double>>(this, [](const SpinState& s) {
+                const double w = s.w.norm();
+                return w > 0.0 ? 2.0 * constants::pi / w : std::numeric_limits<double>::infinity();
+              }));
 }
 
 Vec3 SpinComponentBase::initial_spin(const Mat3& inertia) {

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "components/body/body_channels.hpp"
+#include "components/channels/shared_channels.hpp"
 #include "components/spin/encounter_orientation.hpp"
 #include "components/spin/spin_propagator.hpp"
 #include "framework/component.hpp"

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <limits>
 
+#include "components/spin/spin_component_base.hpp"
 #include "framework/registry.hpp"
 
 namespace tidesurf {
@@ -19,13 +20,7 @@ ComponentInfo UniformSpin::info() {
       .above(0);
   i.parameters.reals("attitude", "1", "[1, 0, 0, 0]", "Attitude quaternion inertial -> body at the epoch (q0 scalar first).")
       .size(4);
-  i.outputs = {
-      {"body.attitude", "Quaternion", "1", "Attitude quaternion, inertial -> body", false, {"q0", "q1", "q2", "q3"}},
-      {"body.omega", "Vec3", "rad/s", "Angular velocity, body frame", false, {"wx_radps", "wy_radps", "wz_radps"}},
-      {"body.omega_dot", "Vec3", "rad/s^2", "Angular acceleration, body frame", false,
-       {"wdx_radps2", "wdy_radps2", "wdz_radps2"}},
-      {"body.spin_period", "Scalar", "s", "2 pi / |omega|", false, {"period_s"}},
-  };
+  i.outputs = SpinComponentBase::common_outputs();  // the same channels as the propagators
   return i;
 }
 
@@ -53,10 +48,10 @@ void UniformSpin::connect(Bus& bus) {
   omega->produced(-inf, inf);
   omega_dot->produced(-inf, inf);
   period->produced(-inf, inf);
-  bus.publish<Quat>(channel("body.attitude"), name(), attitude);
-  bus.publish<Vec3>(channel("body.omega"), name(), omega);
-  bus.publish<Vec3>(channel("body.omega_dot"), name(), omega_dot);
-  bus.publish<double>(channel("body.spin_period"), name(), period);
+  bus.publish(channel(channels::body_attitude), name(), attitude);
+  bus.publish(channel(channels::body_omega), name(), omega);
+  bus.publish(channel(channels::body_omega_dot), name(), omega_dot);
+  bus.publish(channel(channels::body_spin_period), name(), period);
 }
 
 TIDESURF_REGISTER(UniformSpin)

@@ -36,19 +36,16 @@ ComponentInfo SurfaceAcceleration::info() {
   i.parameters.choice("tide", {"exact", "quadrupole", "none"}, "exact",
                       "Tidal acceleration model (used when an ephemeris is in the scenario).");
   i.inputs = {
-      {"body.model", "BodyModel", "-", "Centroids and normals", false, {}},
-      {"surface.gravity", "FacetVec3", "m/s^2", "Self-gravity at the centroids", false, {}},
-      {"body.omega", "Vec3", "rad/s", "Angular velocity, body frame", false, {}},
-      {"body.omega_dot", "Vec3", "rad/s^2", "Angular acceleration, body frame", false, {}},
-      {"body.attitude", "Quaternion", "1", "Attitude inertial -> body (for Earth's direction)", true, {}},
-      {"earth.position", "Vec3", "m", "Earth relative to the asteroid, inertial (for the tide)", true, {}},
-      {"earth.gm", "Scalar", "m^3/s^2", "Earth's GM (for the tide)", true, {}},
+      Port::reads(channels::body_model, "Centroids and normals"),
+      Port::reads(channels::surface_gravity),
+      Port::reads(channels::body_omega),
+      Port::reads(channels::body_omega_dot),
+      Port::reads_optional(channels::body_attitude, "Attitude inertial -> body (for Earth's direction)"),
+      Port::reads_optional(channels::earth_position, "Earth relative to the asteroid, inertial (for the tide)"),
+      Port::reads_optional(channels::earth_gm, "Earth's GM (for the tide)"),
   };
-  i.outputs = {
-      {"surface.acceleration", "FacetVec3", "m/s^2", "Net acceleration at each facet centroid, body frame", false, {}},
-      {"surface.slope", "FacetScalar", "rad", "Slope of each facet (NaN where lofting)", false, {}},
-      {"surface.slope_stats", "SlopeStatistics", "-", "Per-facet slope statistics over the window so far", false, {}},
-  };
+  i.outputs = {Port::writes(channels::surface_acceleration), Port::writes(channels::surface_slope),
+               Port::writes(channels::surface_slope_stats)};
   return i;
 }
 
@@ -58,13 +55,13 @@ SurfaceAcceleration::SurfaceAcceleration(const Parameters& params, const RunCont
 }
 
 void SurfaceAcceleration::connect(Bus& bus) {
-  body_ = bus.input<BodyModelPtr>(channel("body.model"), name());
-  gravity_ = bus.input<FacetField<Vec3>>(channel("surface.gravity"), name());
-  omega_ = bus.input<Vec3>(channel("body.omega"), name());
-  omega_dot_ = bus.input<Vec3>(channel("body.omega_dot"), name());
-  attitude_ = bus.input<Quat>(channel("body.attitude"), name());
-  earth_ = bus.input<Vec3>(channel("earth.position"), name());
-  earth_gm_ = bus.input<double>(channel("earth.gm"), name());
+  body_ = bus.input(channel(channels::body_model), name());
+  gravity_ = bus.input(channel(channels::surface_gravity), name());
+  omega_ = bus.input(channel(channels::body_omega), name());
+  omega_dot_ = bus.input(channel(channels::body_omega_dot), name());
+  attitude_ = bus.input(channel(channels::body_attitude), name());
+  earth_ = bus.input(channel(channels::earth_position), name());
+  earth_gm_ = bus.input(channel(channels::earth_gm), name());
   use_tide_ = params_.string("tide") != "none" && earth_.linked();
   if (use_tide_ && !(attitude_.linked() && earth_gm_.linked()))
     params_.fail("tide", "the tide needs body.attitude and earth.gm as well as earth.position; add a spin and an "
@@ -76,9 +73,9 @@ void SurfaceAcceleration::connect(Bus& bus) {
   accel_signal_ = std::make_shared<SampledSignal<FacetField<Vec3>>>();
   slope_signal_ = std::make_shared<SampledSignal<FacetField<double>>>();
   stats_signal_ = std::make_shared<ConstantSignal<SlopeStatisticsPtr>>(nullptr);
-  bus.publish<FacetField<Vec3>>(channel("surface.acceleration"), name(), accel_signal_);
-  bus.publish<FacetField<double>>(channel("surface.slope"), name(), slope_signal_);
-  bus.publish<SlopeStatisticsPtr>(channel("surface.slope_stats"), name(), stats_signal_);
+  bus.publish(channel(channels::surface_acceleration), name(), accel_signal_);
+  bus.publish(channel(channels::surface_slope), name(), slope_signal_);
+  bus.publish(channel(channels::surface_slope_stats), name(), stats_signal_);
 }
 
 void SurfaceAcceleration::initialize(double t0) {

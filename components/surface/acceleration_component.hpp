@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "components/body/body_channels.hpp"
+#include "components/channels/shared_channels.hpp"
 #include "components/surface/surface_channels.hpp"
 #include "components/surface/tide.hpp"
 #include "framework/component.hpp"

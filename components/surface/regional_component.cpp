@@ -16,20 +16,18 @@ ComponentInfo RegionalStatistics::info() {
       "surface.regional_slope is the area-weighted mean of the window-start slope over it (lofting facets left "
       "out); surface.ring_area the ring's area. On Apophis (mean facet 97 m^2) k = 1 covers about 13 facets.";
   i.parameters.integer("rings", "1", "k: number of vertex-neighbour rings around each facet.").range(0, 50);
-  i.inputs = {{"body.model", "BodyModel", "-", "Mesh and facet areas", false, {}},
-              {"surface.slope", "FacetScalar", "rad", "Slope per facet", false, {}}};
-  i.outputs = {{"surface.regional_slope", "FacetScalar", "rad", "Area-weighted mean slope over the k-ring", false, {}},
-               {"surface.ring_area", "FacetScalar", "m^2", "Area of the k-ring", false, {}}};
+  i.inputs = {Port::reads(channels::body_model, "Mesh and facet areas"), Port::reads(channels::surface_slope)};
+  i.outputs = {Port::writes(channels::surface_regional_slope), Port::writes(channels::surface_ring_area)};
   return i;
 }
 
 void RegionalStatistics::connect(Bus& bus) {
-  body_ = bus.input<BodyModelPtr>(channel("body.model"), name());
-  slope_ = bus.input<FacetField<double>>(channel("surface.slope"), name());
+  body_ = bus.input(channel(channels::body_model), name());
+  slope_ = bus.input(channel(channels::surface_slope), name());
   regional_ = std::make_shared<ConstantSignal<FacetField<double>>>(FacetField<double>{});
   ring_area_ = std::make_shared<ConstantSignal<FacetField<double>>>(FacetField<double>{});
-  bus.publish<FacetField<double>>(channel("surface.regional_slope"), name(), regional_);
-  bus.publish<FacetField<double>>(channel("surface.ring_area"), name(), ring_area_);
+  bus.publish(channel(channels::surface_regional_slope), name(), regional_);
+  bus.publish(channel(channels::surface_ring_area), name(), ring_area_);
 }
 
 void RegionalStatistics::initialize(double t0) {

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "components/body/body_channels.hpp"
+#include "components/surface/surface_channels.hpp"
 #include "framework/component.hpp"
 
 namespace tidesurf {

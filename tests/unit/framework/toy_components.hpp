@@ -10,6 +10,11 @@
 
 namespace tidesurf::toy {
 
+// The toy channels: a.x also as a Vec3, so that a scenario can wire two types to one name.
+inline constexpr Channel<double> a_x{"a.x", "m", "ramp", {"x_m"}};
+inline constexpr Channel<double> b_x{"b.x", "m", "doubled"};
+inline constexpr Channel<Vec3> a_x_vector{"a.x", "m", "vector"};
+
 class Source : public Component {
  public:
   using Component::Component;
@@ -22,12 +27,12 @@ class Source : public Component {
     i.parameters.choice("mode", {"ramp", "step"}, "ramp", "Signal shape.");
     i.parameters.integer("random.count", "3", "Nested key.").range(1, 100);
     i.parameters.path("file", "", "An input file.").existing().optional_value();
-    i.outputs = {{"a.x", "Scalar", "m", "ramp", false, {"x_m"}}};
+    i.outputs = {Port::writes(a_x)};
     return i;
   }
   void connect(Bus& bus) override {
     signal_ = std::make_shared<SampledSignal<double>>();
-    bus.publish<double>(channel("a.x"), name(), signal_);
+    bus.publish(channel(a_x), name(), signal_);
   }
   void initialize(double t0) override { signal_->append(t0, t0 * params_.real("slope")); }
   void advance(double, double t_to) override { signal_->append(t_to, t_to * params_.real("slope")); }
@@ -41,14 +46,14 @@ class Relay : public Component {
     ComponentInfo i;
     i.type = "toy.relay";
     i.summary = "b.x = 2 a.x";
-    i.inputs = {{"a.x", "Scalar", "m", "input", false, {}}};
-    i.outputs = {{"b.x", "Scalar", "m", "doubled", false, {}}};
+    i.inputs = {Port::reads(a_x, "input")};
+    i.outputs = {Port::writes(b_x)};
     return i;
   }
   void connect(Bus& bus) override {
-    in_ = bus.input<double>(channel("a.x"), name());
+    in_ = bus.input(channel(a_x), name());
     signal_ = std::make_shared<SampledSignal<double>>();
-    bus.publish<double>(channel("b.x"), name(), signal_);
+    bus.publish(channel(b_x), name(), signal_);
   }
   void initialize(double t0) override { signal_->append(t0, 2 * in_.at(t0)); }
   void advance(double, double t_to) override { signal_->append(t_to, 2 * in_.at(t_to)); }
@@ -63,7 +68,7 @@ class VecSource : public Component {
     ComponentInfo i;
     i.type = "toy.vec_source";
     i.summary = "a Vec3 on a.x (for type mismatches)";
-    i.outputs = {{"a.x", "Vec3", "m", "vector", false, {}}};
+    i.outputs = {Port::writes(a_x_vector)};
     return i;
   }
   void connect(Bus&) override {}
@@ -76,12 +81,12 @@ class Sink : public Component {
     ComponentInfo i;
     i.type = "toy.sink";
     i.summary = "records b.x";
-    i.inputs = {{"b.x", "Scalar", "m", "recorded", false, {}}};
+    i.inputs = {Port::reads(b_x, "recorded")};
     i.parameters.boolean("read_ahead", "false", "Read one sync interval ahead (to test the bus).");
     i.is_output = true;
     return i;
   }
-  void connect(Bus& bus) override { in_ = bus.input<double>(channel("b.x"), name()); }
+  void connect(Bus& bus) override { in_ = bus.input(channel(b_x), name()); }
   void initialize(double t0) override { seen.push_back(in_.at(t0)); }
   void advance(double t_from, double t_to) override {
     seen.push_back(in_.at(params_.boolean("read_ahead") ? t_to + (t_to - t_from) : t_to));

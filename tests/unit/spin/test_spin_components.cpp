@@ -32,14 +32,14 @@ class ToyBody : public Component {
     i.type = "test.body";
     i.summary = "inertia only";
     i.parameters.reals("moments", "1", "[0.61, 0.965, 1.0]", "A, B, C (kg m^2)").size(3);
-    i.outputs = {{"body.model", "BodyModel", "-", "inertia", false, {}}};
+    i.outputs = {Port::writes(channels::body_model)};
     return i;
   }
   void connect(Bus& bus) override {
     auto b = std::make_shared<BodyModel>();
     const auto& m = params_.reals("moments");
     b->inertia = Vec3(m[0], m[1], m[2]).asDiagonal();
-    bus.publish<BodyModelPtr>(channel("body.model"), name(), std::make_shared<ConstantSignal<BodyModelPtr>>(b));
+    bus.publish(channel(channels::body_model), name(), std::make_shared<ConstantSignal<BodyModelPtr>>(b));
   }
 };
 
@@ -51,9 +51,8 @@ class ToyEarth : public Component {
     ComponentInfo i;
     i.type = "test.earth";
     i.summary = "test hyperbola";
-    i.outputs = {{"earth.position", "Vec3", "m", "", false, {}},
-                 {"earth.velocity", "Vec3", "m/s", "", false, {}},
-                 {"earth.gm", "Scalar", "m^3/s^2", "", false, {}}};
+    i.outputs = {Port::writes(channels::earth_position), Port::writes(channels::earth_velocity),
+                 Port::writes(channels::earth_gm)};
     return i;
   }
   void connect(Bus& bus) override {
@@ -62,9 +61,9 @@ class ToyEarth : public Component {
     auto v = std::make_shared<FunctionSignal<Vec3>>([](double t) { return test::Hyperbola{}.earth_velocity(t); });
     p->produced(-inf, inf);
     v->produced(-inf, inf);
-    bus.publish<Vec3>(channel("earth.position"), name(), p);
-    bus.publish<Vec3>(channel("earth.velocity"), name(), v);
-    bus.publish<double>(channel("earth.gm"), name(), std::make_shared<ConstantSignal<double>>(test::Hyperbola{}.gm));
+    bus.publish(channel(channels::earth_position), name(), p);
+    bus.publish(channel(channels::earth_velocity), name(), v);
+    bus.publish(channel(channels::earth_gm), name(), std::make_shared<ConstantSignal<double>>(test::Hyperbola{}.gm));
   }
 };
 
@@ -76,10 +75,8 @@ class ToySink : public Component {
     ComponentInfo i;
     i.type = "test.sink";
     i.summary = "reads the spin channels";
-    i.inputs = {{"body.attitude", "Quaternion", "1", "", false, {}},
-                {"body.omega", "Vec3", "rad/s", "", false, {}},
-                {"body.omega_dot", "Vec3", "rad/s^2", "", false, {}},
-                {"body.spin_period", "Scalar", "s", "", false, {}}};
+    i.inputs = {Port::reads(channels::body_attitude), Port::reads(channels::body_omega),
+                Port::reads(channels::body_omega_dot), Port::reads(channels::body_spin_period)};
     i.is_output = true;
     return i;
   }
@@ -163,7 +160,7 @@ TEST(SpinComponents, ChannelsAreThePropagatorsDenseOutputBetweenSyncTimes) {
 TEST(SpinComponents, ReadingBeyondTheProducedSpanIsARunError) {
   auto sc = load("    type: spin.cvode\n    orientation: {quaternion: [1, 0, 0, 0]}\n");
   run_scenario(*sc);
-  auto in = sc->bus.input<Quat>("body.attitude", "reader");
+  auto in = sc->bus.input(ChannelRef(channels::body_attitude), "reader");
   EXPECT_NO_THROW(in.at(10800.0));
   try {
     in.at(10900.0);
