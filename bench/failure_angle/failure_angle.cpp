@@ -175,8 +175,8 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "failure_angle: trace=%s: cannot write\n", a.at("trace").c_str());
       return 2;
     }
-    std::fprintf(trace, "t_s,deg,asleep,sleeps,touch_wakes,drive_wakes,restarts,last_restart_s,"
-                        "wake_kick_J,kinetic_J,elastic_J,work_J,growth_J,scale_J,growth_rel\n");
+    std::fprintf(trace, "t_s,deg,asleep,sleeps,touch_wakes,drive_wakes,slept_KE_J,"
+                        "wake_kick_J,kinetic_J,elastic_J,work_J,work_total_J,growth_J,scale_J,growth_rel\n");
   }
   // Steps to `t`, writing a trace row every trace_every s on the way.
   auto advance = [&](double t) {
@@ -185,11 +185,11 @@ int main(int argc, char** argv) {
       s.advance_to(std::min(next, t));
       const auto& y = s.active_tally();
       const double gr = s.energy_growth(), sc = s.energy_scale();
-      std::fprintf(trace, "%.2f,%.4f,%zu,%lld,%lld,%lld,%lld,%.2f,%.4e,%.6e,%.6e,%.6e,%.4e,%.6e,%.5f\n", s.time(),
+      std::fprintf(trace, "%.2f,%.4f,%zu,%lld,%lld,%lld,%.4e,%.4e,%.6e,%.6e,%.6e,%.6e,%.4e,%.6e,%.5f\n", s.time(),
                    rad_to_deg(tilt_at(s.time())), s.asleep_count(), static_cast<long long>(y.sleeps),
                    static_cast<long long>(y.touch_wakes), static_cast<long long>(y.drive_wakes),
-                   static_cast<long long>(y.account_restarts), y.last_restart_time, y.wake_kick_energy,
-                   s.kinetic_energy(), s.elastic_energy(), s.external_work(), gr, sc, gr / sc);
+                   y.slept_kinetic_energy, y.wake_kick_energy,
+                   s.kinetic_energy(), s.elastic_energy(), s.external_work(), s.external_work_total(), gr, sc, gr / sc);
       std::fflush(trace);
       if (next >= t) break;
     }

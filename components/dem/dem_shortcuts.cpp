@@ -148,7 +148,7 @@ void DemSystem::update_active_set() {
   for (std::size_t k : boundary) refresh_force(k);
   // The rest test of the awake grains (a failed one resets the count), the drive's wakes (it
   // left a sleeper's balance), then the sleeps: the grains at rest for sleep_checks checks.
-  bool slept = false;
+  double removed = 0;  // kinetic energy of the grains put to sleep, J
   std::size_t sleepers = 0;
   for (std::size_t k = 0; k < n; ++k) {
     if (p_.lofted[k] || p_.frozen[k]) continue;
@@ -158,20 +158,24 @@ void DemSystem::update_active_set() {
       rest_checks_[k] = rests_now(k) ? rest_checks_[k] + 1 : 0;
       if (rest_checks_[k] >= active_.sleep_checks) {
         asleep_[k] = 1;
+        removed += 0.5 * p_.mass[k] * (p_.vx[k] * p_.vx[k] + p_.vy[k] * p_.vy[k] + p_.vz[k] * p_.vz[k]) +
+                   0.5 * p_.inertia[k] * (p_.wx[k] * p_.wx[k] + p_.wy[k] * p_.wy[k] + p_.wz[k] * p_.wz[k]);
         p_.vx[k] = p_.vy[k] = p_.vz[k] = p_.wx[k] = p_.wy[k] = p_.wz[k] = 0;
         pvx_[k] = pvy_[k] = pvz_[k] = pwx_[k] = pwy_[k] = pwz_[k] = 0;
-        slept = true;
         ++tally_.sleeps;
       }
     }
     sleepers += asleep_[k];
   }
   slept_grain_steps_ += static_cast<std::int64_t>(sleepers) * active_.check_interval;
-  // The sleepers' (tiny) kinetic energy left by fiat, not through the contacts.
-  if (slept) {
-    restart_energy_account();
-    ++tally_.account_restarts;
-    tally_.last_restart_time = t_;
+  // The sleepers' (tiny) kinetic energy left by fiat, not through the contacts: booked as work
+  // taken out, so the account runs on as in the full run. (Restarting it here, at nearly every
+  // check near failure, shrank its reference to the bed's energy of the moment, and a collision's
+  // transient of 10 % of that, which the full run shows too, stopped the run: docs/dem.md.)
+  if (removed > 0) {
+    work_ -= removed;
+    work_abs_ += removed;
+    tally_.slept_kinetic_energy += removed;
   }
 }
 

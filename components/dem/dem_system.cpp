@@ -787,6 +787,7 @@ void DemSystem::step_once() {
   }
   const double dW = 0.5 * (g + g_last_).dot(P) * dt + Wsg * dt;
   work_ += dW;
+  work_total_ += dW;
   work_abs_ += std::fabs(dW);
   g_last_ = g;
   if (max_overlap_ > params_.overlap_stop_fraction) overlap_failure();
@@ -852,9 +853,8 @@ void DemSystem::check_energy() {
       << "or a larger k_n (expected_speed). Now k_n = " << c_.k_n << " N/m, dt = " << c_.dt
       << " s.";
     if (active_.enabled())
-      m << " Active set on: the account restarted " << tally_.account_restarts
-        << " times (grains fell asleep; last at t = " << tally_.last_restart_time << " s); "
-        << tally_.touch_wakes << " wakes by touch, " << tally_.drive_wakes
+      m << " Active set on: " << tally_.sleeps << " sleeps (their kinetic energy, "
+        << tally_.slept_kinetic_energy << " J, booked as work), " << tally_.touch_wakes << " wakes by touch, " << tally_.drive_wakes
         << " by the drive, whose half kicks gave " << tally_.wake_kick_energy << " J.";
     throw DemStabilityError(m.str());
   }

@@ -195,8 +195,7 @@ class DemSystem {
     std::int64_t sleeps = 0;            ///< grains put to sleep
     std::int64_t touch_wakes = 0;       ///< woken by a touching grain that moves or pushes
     std::int64_t drive_wakes = 0;       ///< woken at a check, out of balance
-    std::int64_t account_restarts = 0;  ///< energy-account restarts (a sleep zeroes velocities)
-    double last_restart_time = 0;       ///< s, the latest of those restarts
+    double slept_kinetic_energy = 0;    ///< J, zeroed when grains fell asleep (booked as work)
     double wake_kick_energy = 0;        ///< J, kinetic energy the wakes' half kicks gave
   };
   const ActiveTally& active_tally() const { return tally_; }
@@ -218,6 +217,9 @@ class DemSystem {
   const ContactHistory& floor_history(std::size_t i) const { return floor_hist_[i]; }
   /// Work done on the particles by the external acceleration since construction/load, J.
   double external_work() const { return work_; }
+  /// The same work summed since construction or load, never restarted (diagnostics: the energy
+  /// account's reference restarts at interventions, this does not; not in checkpoints), J.
+  double external_work_total() const { return work_total_; }
   /// Mechanical energy minus its value at the last reference minus the external work since
   /// then, J: what the energy check compares with its tolerance (never positive beyond the
   /// integrator's fluctuation in a sound run). The reference restarts at interventions.
@@ -267,6 +269,7 @@ class DemSystem {
   double max_overlap_ = 0;
   double energy0_ = 0;     // mechanical energy at the reference
   double work_ = 0;        // external work since the reference
+  double work_total_ = 0;  // external_work_total()
   double work_abs_ = 0;    // sum of |work increments|, the energy scale of the check
   int threads_ = 0;
   static int default_max_threads();

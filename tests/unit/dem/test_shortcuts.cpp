@@ -345,7 +345,7 @@ TEST(ActiveSet, SleepWakeCyclesKeepTheEnergyAccount) {
   const auto& y = fast.active_tally();
   EXPECT_GE(y.touch_wakes + y.drive_wakes, static_cast<std::int64_t>(wakes));
   EXPECT_GE(y.sleeps, y.touch_wakes + y.drive_wakes);
-  EXPECT_GT(y.account_restarts, 0);
+  EXPECT_GT(y.slept_kinetic_energy, 0.0);
   EXPECT_GT(y.wake_kick_energy, 0.0);
   EXPECT_EQ(full.active_tally().sleeps, 0);
 }
