@@ -108,6 +108,7 @@ int main(int argc, char** argv) {
   Digest d;
   for (double v : {p.Lx, p.expected_speed, g}) d.add_value(v);
   d.add(a.at("contact"));
+  d.add("contact law " + std::to_string(kContactLawRevision));
   d.add_value(static_cast<std::uint64_t>(spec.count));
   d.add_value(seed);
   if (spec.preparation == BedPreparation::carved) {  // poured beds keep their cache names
@@ -219,15 +220,15 @@ int main(int argc, char** argv) {
               threshold, crossed[0], crossed[1], crossed[2], wall, build_s);
   if (!a.at("out").empty()) {
     char row[512];
-    std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d,%s,%.3g,%s\n",
+    std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d,%s,%.3g,%s,%d\n",
                   a.at("contact").c_str(), p.Lx, s.size(), a.at("floor").c_str(),
                   static_cast<unsigned long long>(seed), g, number(a, "rate"), bed.depth,
                   bed.porosity, bed.coordination, s.k_n(), s.dt(), crossed[0], crossed[1],
                   crossed[2], wall, stopped.empty() ? 0 : 1, a.at("prep").c_str(), number(a, "start"),
-                  a.at("sleep").c_str());
+                  a.at("sleep").c_str(), kContactLawRevision);
     bench::append_csv_row(a.at("out"),
                           "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,"
-                          "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg,sleep\n",
+                          "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg,sleep,law\n",
                           row);
   }
   return 0;

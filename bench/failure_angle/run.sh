@@ -21,7 +21,7 @@ fi
 results="$root/bench/failure_angle/results.csv"
 logs="$root/out/failure_angle"
 mkdir -p "$logs"
-[[ -f "$results" ]] || echo "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg,sleep" >"$results"
+[[ -f "$results" ]] || echo "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg,sleep,law" >"$results"
 configs=(  # in the order they are worth running
   "seed_table 4 1785 flat poured 20 off"
   "seed_table 4 1785 flat poured 20 coarse"
@@ -39,7 +39,7 @@ configs=(  # in the order they are worth running
 )
 done_already() {  # contact box grains floor seed prep start sleep
   [[ -f "$results" ]] && awk -F, -v c="$1" -v b="$2" -v n="$3" -v f="$4" -v s="$5" -v p="$6" -v t="$7" -v z="$8" \
-    'NR > 1 && $1 == c && $2 + 0 == b + 0 && $3 == n && $4 == f && $5 == s && $18 == p && $19 + 0 == t + 0 && ($20 == "" ? "off" : $20) == z { found = 1 } END { exit !found }' "$results"
+    -v law="${LAW:-2}" 'NR > 1 && $1 == c && $2 + 0 == b + 0 && $3 == n && $4 == f && $5 == s && $18 == p && $19 + 0 == t + 0 && ($20 == "" ? "off" : $20) == z && $21 == law { found = 1 } END { exit !found }' "$results"
 }
 running=0
 for cfg in "${configs[@]}"; do

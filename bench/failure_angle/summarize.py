@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """The failure-angle table of docs/dem.md from bench/failure_angle/results.csv: one row per
-configuration (contact, box, grains, floor, preparation, start slope), mean +- std over seeds of
+configuration (contact law, contact, box, grains, floor, preparation, start slope), mean +- std over seeds of
 the tilt at which more than 2 %, 10 % and 50 % of the grains had moved more than R/2.
     bench/failure_angle/summarize.py [results.csv]
 A level never crossed before the run's end (max tilt) counts as missing, and the row says so."""
@@ -13,7 +13,7 @@ path = sys.argv[1] if len(sys.argv) > 1 else "bench/failure_angle/results.csv"
 groups = OrderedDict()
 with open(path) as f:
     for r in csv.DictReader(f):
-        key = (r["contact"], r["box_m"], r["grains"], r["floor"], r.get("prep") or "poured", r.get("start_deg") or "0",
+        key = (r.get("law") or "1", r["contact"], r["box_m"], r["grains"], r["floor"], r.get("prep") or "poured", r.get("start_deg") or "0",
                r.get("sleep") or "off")
         groups.setdefault(key, []).append(r)
 
@@ -30,11 +30,11 @@ def stat(rows, col):
     return txt + (f" ({miss} not reached)" if miss else "")
 
 
-print("| contact | box (m) | grains | depth (m) | floor | preparation | active set | porosity | coordination | seeds | 2 % moved (deg) | 10 % (deg) | 50 % (deg) | wall (s, mean) |")
-print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-for (c, box, n, floor, prep, start, sleep), rows in groups.items():
+print("| law | contact | box (m) | grains | depth (m) | floor | preparation | active set | porosity | coordination | seeds | 2 % moved (deg) | 10 % (deg) | 50 % (deg) | wall (s, mean) |")
+print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
+for (law, c, box, n, floor, prep, start, sleep), rows in groups.items():
     mean = lambda col: sum(float(r[col]) for r in rows) / len(rows)
     seeds = ",".join(r["seed"] for r in rows)
-    print(f"| {c} | {box} | {n} | {mean('depth_m'):.2f} | {floor} | {prep}{'' if start in ('0', '') else f' (fast to {start} deg)'} | "
+    print(f"| {law} | {c} | {box} | {n} | {mean('depth_m'):.2f} | {floor} | {prep}{'' if start in ('0', '') else f' (fast to {start} deg)'} | "
           f"{sleep} | {mean('porosity'):.3f} | {mean('coordination'):.2f} | {seeds} | {stat(rows, 'deg_2pct')} | "
           f"{stat(rows, 'deg_10pct')} | {stat(rows, 'deg_50pct')} | {mean('wall_s'):.0f} |")

@@ -118,7 +118,8 @@ int main(int argc, char** argv) {
   const double prep0 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string header =
       "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,"
-      "peak_moving,skipped_s,steps,wall_s,porosity,depth_m,status,engine\n";
+      "peak_moving,skipped_s,steps,wall_s,porosity,depth_m,status,engine,law\n";
+  const std::string law = "," + std::to_string(kContactLawRevision) + "\n";  // contact_model.hpp
   char lead[256];  // the row's inputs
   std::snprintf(lead, sizeof lead, "%s,%s,%s,%g,%zu,%llu,%g,%g,%g", variant.c_str(), a.at("contact").c_str(),
                 a.at("prep").c_str(), P.params.Lx, P.bed.count, static_cast<unsigned long long>(P.seed), slope, rise, g);
@@ -150,10 +151,10 @@ int main(int argc, char** argv) {
               static_cast<double>(run.steps) * static_cast<double>(run.radius.size()));
   if (!a.at("out").empty()) {
     char row[512];
-    std::snprintf(row, sizeof row, "%s,%ld,%zu,%.4f,%ld,%.0f,%lld,%.0f,%.4f,%.4f,ok,%s\n", lead, moved_all,
+    std::snprintf(row, sizeof row, "%s,%ld,%zu,%.4f,%ld,%.0f,%lld,%.0f,%.4f,%.4f,ok,%s%s", lead, moved_all,
                   area.n_counted, area.percent, peak_moving, run.skipped_time,
                   static_cast<long long>(run.steps_this_run), wall, run.bed.porosity, run.bed.depth,
-                  git_revision().c_str());
+                  git_revision().c_str(), law.c_str());
     bench::append_csv_row(a.at("out"), header, row);
   }
   return 0;

@@ -12,6 +12,8 @@ variants=${1:-"full half_box tilt_reuse skip_fine short_prep"}
 seeds=${2:-"1 2 3 4 5"}
 contact=${CONTACT:-seed_table} prep=${PREP:-poured} box=${BOX:-8} count=${COUNT:-7141}
 slope=${SLOPE:-38} rise=${RISE:-1.5} jobs=${JOBS:-2}
+# Rows of an earlier contact law (column law; components/dem/contact_model.hpp) are not reused.
+law=${LAW:-2}
 # TOOL=<a copied patch_validation binary>: a queue of long runs keeps one engine while the tree
 # is edited and rebuilt (otherwise the tool is built from the tree first).
 if [[ -n ${TOOL:-} ]]; then
@@ -23,13 +25,13 @@ fi
 results="$root/bench/validation/results.csv"
 logs="$root/out/validation/logs"
 mkdir -p "$logs"
-[[ -f "$results" ]] || echo "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,peak_moving,skipped_s,steps,wall_s,porosity,depth_m,status,engine" >"$results"
+[[ -f "$results" ]] || echo "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,peak_moving,skipped_s,steps,wall_s,porosity,depth_m,status,engine,law" >"$results"
 running=0
 for seed in $seeds; do
   for v in $variants; do
     # A row's box and grains are the variant's own (half_box: box/2, count/4).
     if awk -F, -v v="$v" -v c="$contact" -v p="$prep" -v s="$seed" -v sl="$slope" -v r="$rise" \
-         'NR > 1 && $1 == v && $2 == c && $3 == p && $6 == s && $7 + 0 == sl + 0 && $8 + 0 == r + 0 && $19 == "ok" { f = 1 } END { exit !f }' "$results"; then
+         -v law="$law" 'NR > 1 && $1 == v && $2 == c && $3 == p && $6 == s && $7 + 0 == sl + 0 && $8 + 0 == r + 0 && $19 == "ok" && $21 == law { f = 1 } END { exit !f }' "$results"; then
       continue
     fi
     log="$logs/${v}_${contact}_${prep}_${box}m_s${seed}_${slope}_${rise}.log"

@@ -24,6 +24,11 @@ struct KernelConstants {
   double dt;
 };
 
+/// Bumped whenever the contact law's results change, and part of every bed, checkpoint and
+/// patch-unit key, so nothing computed under an earlier law is reused. 2: a capped spring
+/// keeps its stretch instead of storing the dashpot's share of the capped force (12-21).
+constexpr int kContactLawRevision = 2;
+
 namespace detail {
 inline double dot3(const double* a, const double* b) {
   return a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
@@ -61,11 +66,12 @@ inline void project_keep_length(double* h, const double* n, bool& rare) {
   }
 }
 /// Linear spring with history plus dashpot, Coulomb-capped: F = -k h - C u, |F| <= cap.
-/// When capped, F is scaled to the cap and the spring rescaled to carry it alone
-/// (h = -F/k): the stored energy stays the physical cap^2/(2k). (LAMMPS instead sets
-/// h = -(F + C u)/k, which under fast sliding can store an arbitrarily large, fictitious
-/// spring energy and trip the energy check.) kCommonOnly: a capped spring is flagged in
-/// `rare` instead.
+/// When capped, F is scaled to the cap and the spring keeps its stretch, shortened to cap/k
+/// if longer: it stores at most cap^2/(2k) and never more than the relative motion gave it,
+/// so a contact only dissipates. (Rescaling the spring to carry the whole capped force,
+/// h = -F/k, as before revision 2, stored the dashpot's share as spring energy: +37 % of a
+/// collision's energy in DemContact.FrictionalCollisionsNeverGainEnergy. LAMMPS sets
+/// h = -(F + C u)/k.) kCommonOnly: a capped spring is flagged in `rare` instead.
 template <bool kCommonOnly>
 inline void capped_spring(double* h, const double* u, double k, double C, double cap,
                           double* F, bool& rare) {
@@ -77,10 +83,11 @@ inline void capped_spring(double* h, const double* u, double k, double C, double
     rare |= f2 > cap * cap;
   } else if (f2 > cap * cap) {
     const double s = (f2 > 0.0) ? cap / std::sqrt(f2) : 0.0;
-    const double ik = 1.0 / k;
-    for (int a = 0; a < 3; ++a) {
-      F[a] *= s;
-      h[a] = -F[a] * ik;
+    for (int a = 0; a < 3; ++a) F[a] *= s;
+    const double h2 = dot3(h, h), hmax = cap / k;
+    if (h2 > hmax * hmax) {
+      const double r = hmax / std::sqrt(h2);
+      for (int a = 0; a < 3; ++a) h[a] *= r;
     }
   }
 }
@@ -172,7 +179,7 @@ inline double contact_kernel_t(const KernelConstants& c, const double* n, double
     rare |= std::fabs(mq) > capq;
   } else if (std::fabs(mq) > capq) {
     mq = (mq > 0 ? capq : -capq);
-    h.q = -mq / kq;
+    if (std::fabs(h.q) * kq > capq) h.q = (h.q > 0 ? capq : -capq) / kq;
   }
   M[0] = w * (Mr[0] + mq * n[0]);
   M[1] = w * (Mr[1] + mq * n[1]);

@@ -30,6 +30,7 @@ void add_params(Digest& d, const DemParams& p) {
   d.add_value(static_cast<std::uint64_t>(p.floor));
   d.add(to_string(p.contact_law));
   d.add_value(p.seed_damping_min);
+  d.add("contact law " + std::to_string(kContactLawRevision));
 }
 
 // Acceleration during the tilt: magnitude |a0|, direction turning in the x-z plane from -z to

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -276,4 +277,52 @@ TEST(DemContact, SeedTableGrainOnTheFloorReboundsWithEpsN) {
     }
     EXPECT_NEAR(s.velocity(0).z() / 0.005, 0.55, 0.01 * 0.55) << "R = " << R;
   }
+}
+
+// A capped spring keeps its stretch (shortened to cap/k if longer) instead of taking the whole
+// capped force: contacts only dissipate. Measured on these 200 random oblique collisions of
+// spinning grains (5.96-17.9 cm, friction on, N = 30): the largest in-contact excess of
+// (KE + elastic) over the initial kinetic energy is 0 (the earlier rule, which stored the
+// dashpot's share of a capped force in the spring, reached +27 % of it, and +10 % tripped the
+// energy check with sliding friction alone). The collisions must dissipate more with friction
+// than without, so the springs did slide.
+TEST(DemContact, FrictionalCollisionsNeverGainEnergy) {
+  auto worst_of = [](bool friction, double* dissipated) {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-1, 1);
+    double worst = -1, mean_after = 0;
+    int touched_all = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+      DemParams p = free_space_params(0.55, 0.1);
+      if (!friction) p.mu_s = p.mu_r = p.mu_t = 0.0;
+      const double r0 = 0.0596 + 0.119 * 0.5 * (u(rng) + 1), r1 = 0.0596 + 0.119 * 0.5 * (u(rng) + 1);
+      const Vec3 off(r0 + r1 + 0.01, 0.5 * (r0 + r1) * u(rng), 0.5 * (r0 + r1) * u(rng));
+      DemSystem s(p, {r0, r1}, {Vec3(1.0, 2.0, 1.0), Vec3(1.0, 2.0, 1.0) + off}, 4000.0);
+      s.set_velocity(0, Vec3(0.05, 0.02 * u(rng), 0.02 * u(rng)));
+      s.set_velocity(1, Vec3(-0.05, 0.02 * u(rng), 0.02 * u(rng)));
+      s.set_spin(0, Vec3(u(rng), u(rng), u(rng)));
+      s.set_spin(1, Vec3(u(rng), u(rng), u(rng)));
+      const double e0 = s.kinetic_energy();
+      bool touched = false;
+      for (long k = 0; k < 20000; ++k) {
+        s.step();  // the engine's energy check would throw at +10 %
+        worst = std::max(worst, (s.kinetic_energy() + s.elastic_energy() - e0) / e0);
+        const bool now = s.contact_history(0, 1) != nullptr;
+        touched |= now;
+        if (touched && !now) break;
+      }
+      touched_all += touched;
+      mean_after += (e0 - s.kinetic_energy()) / e0 / 200.0;
+    }
+    EXPECT_EQ(touched_all, 200);
+    *dissipated = mean_after;
+    return worst;
+  };
+  double lost_frictional = 0, lost_smooth = 0;
+  const double frictional = worst_of(true, &lost_frictional), smooth = worst_of(false, &lost_smooth);
+  std::printf("largest in-contact energy excess: %.3g (friction), %.3g (none); mean loss %.4f, %.4f\n",
+              frictional, smooth, lost_frictional, lost_smooth);
+  EXPECT_LE(frictional, 1e-12);
+  EXPECT_LE(smooth, 1e-12);
+  EXPECT_GT(lost_frictional, lost_smooth + 0.005) << "the friction must have done work";
 }

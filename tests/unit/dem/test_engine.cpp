@@ -2,11 +2,13 @@
 // resume, renumbering in space, safety stops, lofting, bed-file errors.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
+#include <random>
 
 #include "components/dem/bed_builder.hpp"
 #include "components/dem/dem_system.hpp"
@@ -135,6 +137,13 @@ double mean_partner_distance(const DemSystem& s) {
 TEST(DemEngine, SortingInSpaceKeepsTheStateAndBringsPartnersTogether) {
   DemSystem before = falling_column();
   before.step(14500);  // landed: lasting contacts with tangential, rolling, twisting history
+  {  // numbered at random (the column is placed layer by layer, so its own order is near-sorted)
+    std::vector<std::size_t> shuffle(before.size());
+    for (std::size_t k = 0; k < shuffle.size(); ++k) shuffle[k] = k;
+    std::mt19937_64 rng(3);
+    std::shuffle(shuffle.begin(), shuffle.end(), rng);
+    before.reorder(shuffle);
+  }
   DemSystem sorted = before;
   const std::vector<std::size_t> perm = sorted.sort_spatially();
   ASSERT_EQ(perm.size(), before.size());
@@ -166,8 +175,9 @@ TEST(DemEngine, SortingInSpaceKeepsTheStateAndBringsPartnersTogether) {
       }
       EXPECT_EQ(g->q, h->q);
     }
-  // Partners are near each other in memory now (random order: ~n/3 apart).
-  EXPECT_LT(mean_partner_distance(sorted), mean_partner_distance(before) / 3.0);
+  // Partners are near each other in memory now: random order puts them ~n/3 apart (65.2 here),
+  // the 2-D Morton order of this 1.2 m column 21.9 (3.0x nearer; contact law 2).
+  EXPECT_LT(mean_partner_distance(sorted), mean_partner_distance(before) / 2.5);
   // The dynamics go on as before; only the order of the force sums differs (rounding).
   before.step(50);
   sorted.step(50);
