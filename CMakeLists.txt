@@ -112,7 +112,8 @@ include(cmake/family_graph.cmake)  # tidesurf_family_closure()
 
 set(TIDESURF_COMPONENT_LIBS "")
 foreach(family IN LISTS TIDESURF_FAMILIES)
-  file(GLOB _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/components/${family}/*.cpp)
+  # A family's sources include its subfolders (dem: engine/, patch/).
+  file(GLOB_RECURSE _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/components/${family}/*.cpp)
   if(NOT _src)  # a header-only family (channels): nothing to compile or to link into the binary
     add_library(tidesurf_${family} INTERFACE)
     target_link_libraries(tidesurf_${family} INTERFACE tidesurf_framework)

@@ -3,7 +3,7 @@
 // definition, so the tools' rows are about the same shortcut.
 #pragma once
 
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 
 namespace tidesurf::bench {
 

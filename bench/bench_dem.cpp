@@ -12,8 +12,8 @@
 #include <iostream>
 #include <memory>
 
-#include "components/dem/bed_builder.hpp"
-#include "components/dem/dem_system.hpp"
+#include "components/dem/patch/bed_builder.hpp"
+#include "components/dem/engine/dem_system.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;

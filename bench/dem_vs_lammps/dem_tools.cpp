@@ -32,7 +32,7 @@
 #include <fstream>
 #include <string>
 
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;

@@ -12,7 +12,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "framework/angles.hpp"
 
 using namespace tidesurf;

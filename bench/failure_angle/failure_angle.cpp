@@ -34,8 +34,8 @@
 
 #include "bench/active_set_variants.hpp"
 #include "bench/bench_args.hpp"
-#include "components/dem/bed_builder.hpp"
-#include "components/dem/dem_system.hpp"
+#include "components/dem/patch/bed_builder.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "framework/angles.hpp"
 #include "framework/digest.hpp"
 

@@ -6,7 +6,7 @@
 //   angle_of_repose [N=600] [mu_r=1.05] [g=1e-3] [Lx=10] [src_w=1.0] [seed=1] [out.bin]
 // Built by hand like the other friction tools:
 //   g++ -O3 -fno-math-errno -DNDEBUG -std=c++17 -fopenmp -I. -I/usr/include/eigen3 bench/friction/angle_of_repose.cpp
-//     components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,rubble_pile,self_gravity,thread_tuner}.cpp framework/{json,errors}.cpp -lz -o aor
+//     components/dem/engine/*.cpp components/dem/patch/{bed_builder,rubble_pile}.cpp framework/{json,errors}.cpp -lz -o aor
 // Surface: highest grain top (z + R) per x-bin of width R_max; flank = bins between the
 // peak and the toe whose height lies in [0.2, 0.8] of the peak height (excludes the rounded
 // top and the toe); least-squares line through those (x, top) points; angle = atan|slope|.
@@ -17,8 +17,8 @@
 #include <cstdlib>
 #include <vector>
 
-#include "components/dem/bed_builder.hpp"
-#include "components/dem/dem_system.hpp"
+#include "components/dem/patch/bed_builder.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "framework/angles.hpp"
 
 using namespace tidesurf;

@@ -6,7 +6,7 @@ usage: set_param.py IN.bin OUT.bin NAME=VALUE [NAME=VALUE ...]   e.g. mu_r=0
 """
 import struct, sys, zlib
 
-# DemParams doubles in file order (components/dem/dem_io.cpp, TIDESURF_DEM_PARAM_DOUBLES).
+# DemParams doubles in file order (components/dem/engine/dem_io.cpp, TIDESURF_DEM_PARAM_DOUBLES).
 FIELDS = ["Lx", "Ly", "ceiling", "eps_n", "eps_t", "mu_s", "mu_r", "mu_t", "beta",
           "expected_speed", "max_overlap_fraction", "k_n", "steps_per_collision", "dt", "skin",
           "overlap_stop_fraction", "energy_growth_tolerance"]

@@ -49,7 +49,7 @@
 // 30 min sigma centred in the window, downslope direction fixed (+x).
 // Build by hand like the other DEM tools (bench/shortcuts/run.sh does it):
 //   g++ -O3 -fno-math-errno -DNDEBUG -std=c++17 -fopenmp -I. -I/usr/include/eigen3 bench/shortcuts/shortcut_error.cpp
-//     components/dem/{dem_params,dem_system,dem_shortcuts,dem_io,neighbor_list,bed_builder,rubble_pile,patch_protocol,self_gravity,thread_tuner}.cpp
+//     components/dem/engine/*.cpp components/dem/patch/{bed_builder,rubble_pile,patch_protocol}.cpp
 //     framework/{digest,json,errors}.cpp -lz -o shortcut_error
 #include <chrono>
 #include <cmath>
@@ -58,7 +58,7 @@
 #include <filesystem>
 #include <string>
 
-#include "components/dem/patch_protocol.hpp"
+#include "components/dem/patch/patch_protocol.hpp"
 #include "framework/angles.hpp"
 
 using namespace tidesurf;

@@ -8,7 +8,7 @@
 
 #include "bench/active_set_variants.hpp"
 #include "bench/bench_args.hpp"
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "framework/angles.hpp"
 
 using namespace tidesurf;

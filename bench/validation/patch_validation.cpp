@@ -27,8 +27,8 @@
 
 #include "bench/active_set_variants.hpp"
 #include "bench/bench_args.hpp"
-#include "components/dem/patch_protocol.hpp"
-#include "components/dem/resurfaced_area.hpp"
+#include "components/dem/patch/patch_protocol.hpp"
+#include "components/dem/patch/resurfaced_area.hpp"
 #include "framework/angles.hpp"
 #include "framework/runner.hpp"
 

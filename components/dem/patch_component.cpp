@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "components/dem/patch_parameters.hpp"
+#include "components/dem/patch/patch_parameters.hpp"
 #include "framework/angles.hpp"
 #include "framework/progress.hpp"
 #include "framework/registry.hpp"

@@ -2,7 +2,7 @@
 // written by a dynamics run (output.tape). Rerunning DEM never recomputes the dynamics.
 #pragma once
 
-#include "components/dem/patch_unit.hpp"
+#include "components/dem/patch/patch_unit.hpp"
 #include "framework/component.hpp"
 
 namespace tidesurf {

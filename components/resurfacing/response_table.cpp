@@ -8,7 +8,7 @@
 #include <set>
 #include <sstream>
 
-#include "components/dem/patch_parameters.hpp"
+#include "components/dem/patch/patch_parameters.hpp"
 #include "components/surface/patch_frame.hpp"
 #include "framework/angles.hpp"
 #include "framework/digest.hpp"

@@ -16,8 +16,8 @@
 #include <utility>
 #include <vector>
 
-#include "components/dem/patch_protocol.hpp"
-#include "components/dem/patch_unit.hpp"
+#include "components/dem/patch/patch_protocol.hpp"
+#include "components/dem/patch/patch_unit.hpp"
 #include "components/resurfacing/resurfacing_statistics.hpp"
 #include "framework/json.hpp"
 #include "framework/parameters.hpp"

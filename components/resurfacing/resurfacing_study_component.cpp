@@ -13,8 +13,8 @@
 #include <map>
 #include <memory>
 
-#include "components/dem/patch_parameters.hpp"
-#include "components/dem/patch_unit.hpp"
+#include "components/dem/patch/patch_parameters.hpp"
+#include "components/dem/patch/patch_unit.hpp"
 #include "components/output/plot_script.hpp"
 #include "components/output/vtk_surface_writer.hpp"
 #include "components/resurfacing/adaptive_sampling.hpp"

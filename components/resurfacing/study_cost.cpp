@@ -4,7 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
-#include "components/dem/bed_builder.hpp"
+#include "components/dem/patch/bed_builder.hpp"
 #include "framework/math.hpp"
 
 namespace tidesurf {

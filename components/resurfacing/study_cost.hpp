@@ -17,7 +17,7 @@
 #include <string>
 #include <vector>
 
-#include "components/dem/patch_protocol.hpp"
+#include "components/dem/patch/patch_protocol.hpp"
 
 namespace tidesurf {
 

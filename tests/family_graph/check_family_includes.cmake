@@ -36,7 +36,7 @@ foreach(dir IN LISTS dirs)
 endforeach()
 foreach(family IN LISTS families)
   tidesurf_family_closure(allowed deps_ ${family})
-  file(GLOB files ${SOURCE_DIR}/components/${family}/*.hpp ${SOURCE_DIR}/components/${family}/*.cpp)
+  file(GLOB_RECURSE files ${SOURCE_DIR}/components/${family}/*.hpp ${SOURCE_DIR}/components/${family}/*.cpp)
   foreach(file IN LISTS files)
     # Only the include lines: a whole file read as a CMake list merges lines at an unbalanced
     # '[' in a comment, and an include after it would be missed.

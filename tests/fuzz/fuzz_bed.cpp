@@ -1,6 +1,6 @@
 // Fuzz harness: DEM bed and checkpoint files (DemSystem::load). Bad input must end in
 // DemFileError.
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "tests/fuzz/fuzz_common.hpp"
 
 TIDESURF_FUZZ_TARGET(bed) {

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "components/surface/tape_format.hpp"
 
 namespace tidesurf::fuzz {

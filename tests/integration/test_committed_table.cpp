@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "components/dem/patch_unit.hpp"
+#include "components/dem/patch/patch_unit.hpp"
 #include "components/resurfacing/response_table.hpp"
 #include "components/resurfacing/resurfacing_study_component.hpp"
 #include "components/surface/tape_format.hpp"

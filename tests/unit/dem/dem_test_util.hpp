@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "components/dem/bed_builder.hpp"
-#include "components/dem/dem_system.hpp"
+#include "components/dem/patch/bed_builder.hpp"
+#include "components/dem/engine/dem_system.hpp"
 
 namespace tidesurf::dem::testing {
 

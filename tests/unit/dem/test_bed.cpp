@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "components/dem/bed_builder.hpp"
+#include "components/dem/patch/bed_builder.hpp"
 #include "framework/angles.hpp"
 
 using namespace tidesurf;

@@ -9,9 +9,9 @@
 #include <utility>
 #include <vector>
 
-#include "components/dem/contact_model.hpp"
-#include "components/dem/dem_params.hpp"
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/contact_model.hpp"
+#include "components/dem/engine/dem_params.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "dem_test_util.hpp"
 
 using namespace tidesurf;

@@ -10,8 +10,8 @@
 #include <fstream>
 #include <random>
 
-#include "components/dem/bed_builder.hpp"
-#include "components/dem/dem_system.hpp"
+#include "components/dem/patch/bed_builder.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "dem_test_util.hpp"
 
 using namespace tidesurf;

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "dem_test_util.hpp"
 
 using namespace tidesurf;

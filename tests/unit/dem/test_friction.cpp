@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "dem_test_util.hpp"
 #include "framework/angles.hpp"
 

@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "components/dem/patch_protocol.hpp"
+#include "components/dem/patch/patch_protocol.hpp"
 #include "dem_test_util.hpp"
 
 using namespace tidesurf;

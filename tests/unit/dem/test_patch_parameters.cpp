@@ -7,9 +7,9 @@
 #include <map>
 #include <string>
 
-#include "components/dem/bed_builder.hpp"
-#include "components/dem/patch_parameters.hpp"
-#include "components/dem/patch_unit.hpp"
+#include "components/dem/patch/bed_builder.hpp"
+#include "components/dem/patch/patch_parameters.hpp"
+#include "components/dem/patch/patch_unit.hpp"
 #include "framework/errors.hpp"
 
 using namespace tidesurf;

@@ -5,7 +5,7 @@
 #include <cmath>
 #include <string>
 
-#include "components/dem/resurfaced_area.hpp"
+#include "components/dem/patch/resurfaced_area.hpp"
 #include "framework/errors.hpp"
 
 using namespace tidesurf;

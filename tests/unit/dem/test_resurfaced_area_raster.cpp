@@ -16,7 +16,7 @@
 #include <random>
 #include <string>
 
-#include "components/dem/resurfaced_area.hpp"
+#include "components/dem/patch/resurfaced_area.hpp"
 
 using namespace tidesurf;
 

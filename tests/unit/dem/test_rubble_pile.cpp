@@ -6,9 +6,9 @@
 #include <random>
 #include <vector>
 
-#include "components/dem/bed_builder.hpp"
-#include "components/dem/rubble_pile.hpp"
-#include "components/dem/self_gravity.hpp"
+#include "components/dem/patch/bed_builder.hpp"
+#include "components/dem/patch/rubble_pile.hpp"
+#include "components/dem/engine/self_gravity.hpp"
 #include "framework/angles.hpp"
 
 using namespace tidesurf;

@@ -1,4 +1,4 @@
-// Patch self-gravity kernels (components/dem/self_gravity.hpp): the slab formula by hand,
+// Patch self-gravity kernels (components/dem/engine/self_gravity.hpp): the slab formula by hand,
 // Newton's law for a pair, the far-field and tape terms against closed forms, direct against
 // slab on a wide layer, momentum conservation, thread independence and bad input.
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "components/dem/self_gravity.hpp"
+#include "components/dem/engine/self_gravity.hpp"
 #include "framework/math.hpp"
 
 using namespace tidesurf;

@@ -7,7 +7,7 @@
 #include <cstdio>
 #include <cstring>
 
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "dem_test_util.hpp"
 #include "framework/angles.hpp"
 

@@ -7,8 +7,8 @@
 #include <cmath>
 #include <cstring>
 
-#include "components/dem/dem_system.hpp"
-#include "components/dem/thread_tuner.hpp"
+#include "components/dem/engine/dem_system.hpp"
+#include "components/dem/engine/thread_tuner.hpp"
 #include "dem_test_util.hpp"
 
 using namespace tidesurf;

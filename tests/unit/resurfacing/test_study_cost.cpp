@@ -7,7 +7,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "components/dem/bed_builder.hpp"
+#include "components/dem/patch/bed_builder.hpp"
 #include "components/dem/patch_component.hpp"
 #include "components/resurfacing/resurfacing_study_component.hpp"
 #include "components/resurfacing/study_cost.hpp"

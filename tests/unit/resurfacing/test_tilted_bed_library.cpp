@@ -7,8 +7,8 @@
 #include <cmath>
 #include <filesystem>
 
-#include "components/dem/patch_parameters.hpp"
-#include "components/dem/patch_unit.hpp"
+#include "components/dem/patch/patch_parameters.hpp"
+#include "components/dem/patch/patch_unit.hpp"
 #include "components/resurfacing/response_table.hpp"
 #include "framework/angles.hpp"
 #include "framework/json.hpp"

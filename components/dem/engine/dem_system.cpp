@@ -1,4 +1,4 @@
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 
 #include <omp.h>
 

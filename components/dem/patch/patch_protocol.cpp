@@ -1,4 +1,4 @@
-#include "components/dem/patch_protocol.hpp"
+#include "components/dem/patch/patch_protocol.hpp"
 
 #include "components/surface/patch_frame.hpp"
 #include "framework/digest.hpp"

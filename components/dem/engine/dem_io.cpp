@@ -13,7 +13,7 @@
 #include <fstream>
 #include <type_traits>
 
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 #include "framework/output_file.hpp"
 
 namespace tidesurf::dem {

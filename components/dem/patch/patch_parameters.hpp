@@ -1,7 +1,7 @@
 // The DEM patch parameters, declared once and shared by dem.patch and study.resurfacing.
 #pragma once
 
-#include "components/dem/patch_protocol.hpp"
+#include "components/dem/patch/patch_protocol.hpp"
 #include "framework/parameters.hpp"
 
 namespace tidesurf {

@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 
 namespace tidesurf::dem {
 

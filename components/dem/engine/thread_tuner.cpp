@@ -1,4 +1,4 @@
-#include "components/dem/thread_tuner.hpp"
+#include "components/dem/engine/thread_tuner.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "components/dem/neighbor_list.hpp"
+#include "components/dem/engine/neighbor_list.hpp"
 
 #include <algorithm>
 #include <cmath>

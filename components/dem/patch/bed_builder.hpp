@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
-#include "components/dem/dem_system.hpp"
-#include "components/dem/rubble_pile.hpp"
+#include "components/dem/engine/dem_system.hpp"
+#include "components/dem/patch/rubble_pile.hpp"
 
 namespace tidesurf::dem {
 

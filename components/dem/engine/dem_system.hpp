@@ -14,11 +14,11 @@
 #include <string>
 #include <vector>
 
-#include "components/dem/dem_params.hpp"
-#include "components/dem/neighbor_list.hpp"
-#include "components/dem/particles.hpp"
-#include "components/dem/self_gravity.hpp"
-#include "components/dem/thread_tuner.hpp"
+#include "components/dem/engine/dem_params.hpp"
+#include "components/dem/engine/neighbor_list.hpp"
+#include "components/dem/engine/particles.hpp"
+#include "components/dem/engine/self_gravity.hpp"
+#include "components/dem/engine/thread_tuner.hpp"
 #include "framework/math.hpp"
 
 namespace tidesurf::dem {

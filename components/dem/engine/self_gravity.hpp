@@ -45,7 +45,7 @@
 #include <string>
 #include <vector>
 
-#include "components/dem/particles.hpp"
+#include "components/dem/engine/particles.hpp"
 
 namespace tidesurf::dem {
 

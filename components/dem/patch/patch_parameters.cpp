@@ -1,6 +1,6 @@
-#include "components/dem/patch_parameters.hpp"
+#include "components/dem/patch/patch_parameters.hpp"
 
-#include "components/dem/patch_unit.hpp"
+#include "components/dem/patch/patch_unit.hpp"
 #include "framework/angles.hpp"
 
 #include <algorithm>

@@ -1,4 +1,4 @@
-#include "components/dem/rubble_pile.hpp"
+#include "components/dem/patch/rubble_pile.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "components/dem/bed_builder.hpp"
+#include "components/dem/patch/bed_builder.hpp"
 
 namespace tidesurf::dem {
 

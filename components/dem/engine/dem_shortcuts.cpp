@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "components/dem/dem_system.hpp"
+#include "components/dem/engine/dem_system.hpp"
 
 namespace tidesurf::dem {
 

@@ -1,4 +1,4 @@
-#include "components/dem/resurfaced_area.hpp"
+#include "components/dem/patch/resurfaced_area.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "components/dem/bed_builder.hpp"
+#include "components/dem/patch/bed_builder.hpp"
 
 #include <algorithm>
 #include <chrono>

@@ -1,4 +1,4 @@
-#include "components/dem/dem_params.hpp"
+#include "components/dem/engine/dem_params.hpp"
 
 #include <cmath>
 

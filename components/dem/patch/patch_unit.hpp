@@ -6,7 +6,7 @@
 
 #include <string>
 
-#include "components/dem/patch_protocol.hpp"
+#include "components/dem/patch/patch_protocol.hpp"
 #include "components/surface/tape_format.hpp"
 
 namespace tidesurf {

@@ -1,4 +1,4 @@
-#include "components/dem/patch_unit.hpp"
+#include "components/dem/patch/patch_unit.hpp"
 
 #include <vtkCellArray.h>
 #include <vtkDoubleArray.h>
@@ -19,7 +19,7 @@
 #include <tuple>
 #include <utility>
 
-#include "components/dem/resurfaced_area.hpp"
+#include "components/dem/patch/resurfaced_area.hpp"
 #include "framework/digest.hpp"
 #include "framework/json.hpp"
 #include "framework/pvd.hpp"

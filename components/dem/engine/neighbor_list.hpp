@@ -8,9 +8,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "components/dem/contact_model.hpp"
-#include "components/dem/dem_params.hpp"
-#include "components/dem/particles.hpp"
+#include "components/dem/engine/contact_model.hpp"
+#include "components/dem/engine/dem_params.hpp"
+#include "components/dem/engine/particles.hpp"
 
 namespace tidesurf::dem {
 

@@ -1,4 +1,4 @@
-#include "components/dem/self_gravity.hpp"
+#include "components/dem/engine/self_gravity.hpp"
 
 #include <algorithm>
 #include <cmath>
