@@ -110,10 +110,33 @@ set(TIDESURF_FAMILY_DEPS_resurfacing body channels dem output surface)
 
 include(cmake/family_graph.cmake)  # tidesurf_family_closure()
 
+# ---- the DEM engine (components/dem/engine): particles, contacts, neighbour lists, the
+# integrator, bed and checkpoint files, as a library of its own that a program can use without
+# the framework: it links Eigen and OpenMP, and zlib PRIVATE (the bed file's CRC-32 is zlib's,
+# the same as the tape format's, so files written before this split still load), and no
+# tidesurf_framework, VTK or yaml-cpp. Its only framework headers are header-only and include
+# nothing of the framework (TIDESURF_DEM_ENGINE_FRAMEWORK_HEADERS): math.hpp (the Eigen
+# aliases) and temp_path.hpp (the private temporary name behind its atomic bed writes, taken
+# out of output_file.cpp for it). Tests: family_includes (what its files include),
+# dem_engine_links (its link closure), test_dem_engine_alone (a program linking it alone).
+# STATIC, so that what links tidesurf_dem gets it transitively; libtidesurf.so takes its objects
+# (cmake/install.cmake). Same flags as the families (PIC, -fno-semantic-interposition): the
+# same code as when these files were compiled into tidesurf_dem.
+set(TIDESURF_DEM_ENGINE_FRAMEWORK_HEADERS framework/math.hpp framework/temp_path.hpp)
+file(GLOB TIDESURF_DEM_ENGINE_SOURCES CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/components/dem/engine/*.cpp)
+add_library(tidesurf_dem_engine STATIC ${TIDESURF_DEM_ENGINE_SOURCES})
+tidesurf_library_code(tidesurf_dem_engine)
+target_include_directories(tidesurf_dem_engine PUBLIC ${CMAKE_SOURCE_DIR})
+target_link_libraries(tidesurf_dem_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX
+                      PRIVATE ZLIB::ZLIB tidesurf_warnings)
+
 set(TIDESURF_COMPONENT_LIBS "")
 foreach(family IN LISTS TIDESURF_FAMILIES)
   # A family's sources include its subfolders (dem: engine/, patch/).
   file(GLOB_RECURSE _src CONFIGURE_DEPENDS ${CMAKE_SOURCE_DIR}/components/${family}/*.cpp)
+  if(TARGET tidesurf_${family}_engine)  # dem: engine/ is its own library, linked below
+    list(FILTER _src EXCLUDE REGEX "^${CMAKE_SOURCE_DIR}/components/${family}/engine/")
+  endif()
   if(NOT _src)  # a header-only family (channels): nothing to compile or to link into the binary
     add_library(tidesurf_${family} INTERFACE)
     target_link_libraries(tidesurf_${family} INTERFACE tidesurf_framework)
@@ -129,6 +152,9 @@ foreach(family IN LISTS TIDESURF_FAMILIES)
   foreach(dep IN LISTS TIDESURF_FAMILY_DEPS_${family})
     target_link_libraries(tidesurf_${family} PUBLIC tidesurf_${dep})
   endforeach()
+  if(TARGET tidesurf_${family}_engine)
+    target_link_libraries(tidesurf_${family} PUBLIC tidesurf_${family}_engine)
+  endif()
   # CGAL only where it is used, and PRIVATE (no CGAL header is in a family's headers):
   # CGAL::CGAL adds -frounding-math to every source that links it, which stops optimisations
   # that assume round-to-nearest and made the DEM's force loop ~1.4x slower (measured 12-14:

@@ -9,7 +9,8 @@
 # share/tidesurf/{scenarios,data,scripts/plots}, lib/cmake/tidesurf/ (config, version, targets).
 include(CMakePackageConfigHelpers)
 
-set(_tidesurf_objects $<TARGET_OBJECTS:tidesurf_framework>)
+# The DEM engine is a static library (CMakeLists.txt); its objects go in like the families'.
+set(_tidesurf_objects $<TARGET_OBJECTS:tidesurf_framework> $<TARGET_OBJECTS:tidesurf_dem_engine>)
 foreach(lib IN LISTS TIDESURF_COMPONENT_LIBS)
   list(APPEND _tidesurf_objects $<TARGET_OBJECTS:${lib}>)
 endforeach()

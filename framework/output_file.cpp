@@ -3,10 +3,6 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
-#include <functional>
-#include <thread>
-
-#include <unistd.h>
 
 #include "framework/errors.hpp"
 
@@ -63,11 +59,6 @@ void rename_into_place(const std::string& tmp, const std::string& path) {
     std::remove(tmp.c_str());
     throw RunError("cannot rename " + tmp + " to " + path + ": " + ec.message());
   }
-}
-
-std::string private_temp_path(const std::string& path) {
-  const std::size_t thread = std::hash<std::thread::id>{}(std::this_thread::get_id());
-  return path + ".tmp." + std::to_string(::getpid()) + "." + std::to_string(thread);
 }
 
 void commit_stream(std::ofstream& f, const std::string& path) {

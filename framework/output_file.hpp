@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "framework/temp_path.hpp"  // private_temp_path
+
 namespace tidesurf {
 
 class OutputFile {
@@ -38,10 +40,6 @@ void rename_into_place(const std::string& tmp, const std::string& path);
 /// For writers that stream to an std::ofstream on "<path>.tmp": close it, check that every
 /// write and the close succeeded, and rename into place; else remove the temporary and throw.
 void commit_stream(std::ofstream& f, const std::string& path);
-
-/// "<path>.tmp.<process>.<thread>": the temporary for a file in a cache that several
-/// processes (MPI ranks) or threads may write at once; two writers never share one.
-std::string private_temp_path(const std::string& path);
 
 /// Names of files a scenario's outputs write, relative to the run folder, as declared by the
 /// components; checked when the scenario is loaded. `owner` names the component for messages.

@@ -53,9 +53,24 @@ foreach(f IN LISTS TIDESURF_FAMILIES)
   string(REPLACE ";" "," _deps "${TIDESURF_FAMILY_DEPS_${f}}")
   string(APPEND _graph "${f}=${_deps}|")
 endforeach()
+# And the DEM engine (CMakeLists.txt, tidesurf_dem_engine) includes only itself, its header-only
+# framework headers, the standard library, Eigen, OpenMP and zlib.
+string(REPLACE ";" "|" _engine_headers "${TIDESURF_DEM_ENGINE_FRAMEWORK_HEADERS}")
 add_test(NAME family_includes
          COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} "-DGRAPH=${_graph}"
+                 -DENGINE_DIR=components/dem/engine "-DENGINE_HEADERS=${_engine_headers}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/family_graph/check_family_includes.cmake)
+
+# The DEM engine links neither the framework, VTK nor yaml-cpp: its link closure, and a program
+# that links the engine alone (an engine that needed a framework or VTK symbol would not link).
+tidesurf_link_closure(_engine_links tidesurf_dem_engine)
+string(REPLACE ";" "|" _engine_links "${_engine_links}")
+add_test(NAME dem_engine_links
+         COMMAND ${CMAKE_COMMAND} "-DLINKS=${_engine_links}"
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/family_graph/check_engine_links.cmake)
+add_executable(test_dem_engine_alone ${CMAKE_CURRENT_SOURCE_DIR}/dem_engine/test_engine_alone.cpp)
+target_link_libraries(test_dem_engine_alone PRIVATE tidesurf_dem_engine GTest::gtest GTest::gtest_main)
+gtest_discover_tests(test_dem_engine_alone DISCOVERY_TIMEOUT 120)
 
 # Checks of examples/, the Python module and the installed package (shell and Python drivers).
 add_subdirectory(ecosystem)

@@ -5,6 +5,11 @@
 # ('|' between families: a ';' would split the argument in add_test) and fails listing each
 # include outside the graph with its file and line, and each folder of components/ that the
 # graph does not name.
+# With -DENGINE_DIR=components/dem/engine "-DENGINE_HEADERS=framework/math.hpp|..." it also
+# checks the DEM engine library (tidesurf_dem_engine): an engine file includes only the engine,
+# those framework headers (which themselves include no quoted header), the C++ standard
+# library, Eigen, OpenMP, zlib (the bed file's CRC-32), the SSE2 intrinsics and, for the
+# temporary file name, POSIX <unistd.h>: anything else is reported with its file and line.
 cmake_minimum_required(VERSION 3.25)  # script mode: the policies of the project's CMake
 
 string(REPLACE "|" ";" GRAPH "${GRAPH}")
@@ -67,6 +72,64 @@ foreach(file IN LISTS files)
   endforeach()
 endforeach()
 
+# The DEM engine: a library that needs nothing of the framework, VTK or yaml-cpp.
+set(engine_checked 0)
+if(ENGINE_DIR)
+  string(REPLACE "|" ", " engine_headers_text "${ENGINE_HEADERS}")
+  string(REPLACE "|" ";" ENGINE_HEADERS "${ENGINE_HEADERS}")
+  # The C++17 standard library's headers (and the C library's <c...> forms).
+  set(std_headers algorithm any array atomic bitset cassert cctype cerrno cfenv cfloat charconv
+      chrono cinttypes climits clocale cmath codecvt complex condition_variable csetjmp csignal
+      cstdarg cstddef cstdint cstdio cstdlib cstring ctime cuchar cwchar cwctype deque exception
+      execution filesystem forward_list fstream functional future initializer_list iomanip ios
+      iosfwd iostream istream iterator limits list locale map memory memory_resource mutex new
+      numeric optional ostream queue random ratio regex scoped_allocator set shared_mutex
+      sstream stack stdexcept streambuf string string_view system_error thread tuple
+      type_traits typeindex typeinfo unordered_map unordered_set utility valarray variant vector)
+  set(other_allowed omp.h zlib.h emmintrin.h unistd.h)
+  file(GLOB_RECURSE engine_files ${SOURCE_DIR}/${ENGINE_DIR}/*.hpp ${SOURCE_DIR}/${ENGINE_DIR}/*.cpp)
+  set(checked_files ${engine_files})
+  foreach(h IN LISTS ENGINE_HEADERS)
+    list(APPEND checked_files ${SOURCE_DIR}/${h})
+  endforeach()
+  foreach(file IN LISTS checked_files)
+    file(RELATIVE_PATH rel ${SOURCE_DIR} ${file})
+    set(is_engine_file FALSE)
+    if(rel MATCHES "^${ENGINE_DIR}/")
+      set(is_engine_file TRUE)
+    endif()
+    file(STRINGS ${file} lines REGEX "^[ \t]*#[ \t]*include")
+    foreach(line IN LISTS lines)
+      math(EXPR engine_checked "${engine_checked} + 1")
+      string(STRIP "${line}" line)
+      set(ok FALSE)
+      if(line MATCHES "^#[ \t]*include[ \t]*\"([^\"]+)\"")
+        set(inc ${CMAKE_MATCH_1})
+        # Quoted: the engine's own headers; from an engine file also the allowed framework ones.
+        if(is_engine_file AND (inc MATCHES "^${ENGINE_DIR}/[^/]+\\.hpp$" OR inc IN_LIST ENGINE_HEADERS))
+          set(ok TRUE)
+        endif()
+      elseif(line MATCHES "^#[ \t]*include[ \t]*<([^>]+)>")
+        set(inc ${CMAKE_MATCH_1})
+        if(inc IN_LIST std_headers OR inc IN_LIST other_allowed OR inc MATCHES "^Eigen/[A-Za-z]+$")
+          set(ok TRUE)
+        endif()
+      endif()
+      if(NOT ok)
+        if(is_engine_file)
+          list(APPEND bad "${rel}: '${line}': the DEM engine (${ENGINE_DIR}, tidesurf_dem_engine) may include only itself, ${engine_headers_text}, the standard library, Eigen, OpenMP, zlib, <emmintrin.h> and <unistd.h>")
+        else()
+          list(APPEND bad "${rel}: '${line}': a framework header the DEM engine includes may include only the standard library, Eigen and the system headers above (it would bring more into tidesurf_dem_engine)")
+        endif()
+      endif()
+    endforeach()
+  endforeach()
+  list(LENGTH engine_files n_engine_files)
+  if(n_engine_files EQUAL 0)
+    list(APPEND bad "${ENGINE_DIR}: no file found (wrong ENGINE_DIR?)")
+  endif()
+endif()
+
 if(bad)
   string(REPLACE ";" "\n" text "${bad}")
   message(FATAL_ERROR "includes outside the family graph (declare the dependency in CMakeLists.txt "
@@ -77,3 +140,6 @@ if(checked EQUAL 0)
 endif()
 list(LENGTH families n_families)
 message(STATUS "${checked} component includes of ${n_families} families checked against the graph: all inside it")
+if(ENGINE_DIR)
+  message(STATUS "${engine_checked} includes of the DEM engine (${n_engine_files} files in ${ENGINE_DIR}) and of ${engine_headers_text}: all allowed")
+endif()

@@ -14,7 +14,7 @@
 #include <type_traits>
 
 #include "components/dem/engine/dem_system.hpp"
-#include "framework/output_file.hpp"
+#include "framework/temp_path.hpp"  // not output_file.hpp: the engine links no framework code
 
 namespace tidesurf::dem {
 
