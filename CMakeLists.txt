@@ -104,7 +104,9 @@ set(TIDESURF_FAMILY_DEPS_body "")
 set(TIDESURF_FAMILY_DEPS_gravity body channels)
 set(TIDESURF_FAMILY_DEPS_spin body channels)
 set(TIDESURF_FAMILY_DEPS_surface body channels)
-set(TIDESURF_FAMILY_DEPS_dem surface)
+# dem -> output: dem.patch writes its particle snapshots with output's VTP writer, which takes
+# plain arrays (output includes no dem header), so that no dem file includes VTK.
+set(TIDESURF_FAMILY_DEPS_dem output surface)
 set(TIDESURF_FAMILY_DEPS_output body channels surface)
 set(TIDESURF_FAMILY_DEPS_resurfacing body channels dem output surface)
 

@@ -1,14 +1,5 @@
 #include "components/dem/patch/patch_unit.hpp"
 
-#include <vtkCellArray.h>
-#include <vtkDoubleArray.h>
-#include <vtkIntArray.h>
-#include <vtkNew.h>
-#include <vtkPointData.h>
-#include <vtkPoints.h>
-#include <vtkPolyData.h>
-#include <vtkXMLPolyDataWriter.h>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -32,47 +23,23 @@ std::string patch_dir(const std::string& out_dir, std::size_t facet) {
   return out_dir + "/patch_" + std::to_string(facet);
 }
 
-void write_particles_vtp(const std::string& path, const dem::DemSystem& s, const std::vector<Vec3>& start,
-                         double threshold) {
-  const vtkIdType n = static_cast<vtkIdType>(s.size());
-  vtkNew<vtkPoints> pts;
-  pts->SetDataTypeToDouble();
-  pts->SetNumberOfPoints(n);
-  vtkNew<vtkCellArray> verts;
-  vtkNew<vtkDoubleArray> radius, velocity, displacement;
-  vtkNew<vtkIntArray> moved;
-  radius->SetName("radius_m");
-  velocity->SetName("velocity_mps");
-  velocity->SetNumberOfComponents(3);
-  displacement->SetName("displacement_m");
-  displacement->SetNumberOfComponents(3);
-  moved->SetName("moved");
-  for (vtkIdType i = 0; i < n; ++i) {
-    Vec3 p = s.position(static_cast<std::size_t>(i));
-    pts->SetPoint(i, p.x(), p.y(), p.z());
-    verts->InsertNextCell(1, &i);
-    radius->InsertNextValue(s.radius(i));
-    Vec3 v = s.velocity(i);
-    velocity->InsertNextTuple3(v.x(), v.y(), v.z());
+ParticleSnapshot particle_snapshot(const dem::DemSystem& s, const std::vector<Vec3>& start, double threshold) {
+  const std::size_t n = s.size();
+  ParticleSnapshot out;
+  out.position.reserve(n);
+  out.radius.reserve(n);
+  out.velocity.reserve(n);
+  out.displacement.reserve(n);
+  out.moved.reserve(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    out.position.push_back(s.position(i));
+    out.radius.push_back(s.radius(i));
+    out.velocity.push_back(s.velocity(i));
     Vec3 d = start.empty() ? Vec3(Vec3::Zero()) : Vec3(s.unwrapped_position(i) - start[i]);
-    displacement->InsertNextTuple3(d.x(), d.y(), d.z());
-    moved->InsertNextValue(d.norm() > threshold * s.radius(i) ? 1 : 0);
+    out.displacement.push_back(d);
+    out.moved.push_back(d.norm() > threshold * s.radius(i) ? 1 : 0);
   }
-  vtkNew<vtkPolyData> poly;
-  poly->SetPoints(pts);
-  poly->SetVerts(verts);
-  poly->GetPointData()->AddArray(radius);
-  poly->GetPointData()->AddArray(velocity);
-  poly->GetPointData()->AddArray(displacement);
-  poly->GetPointData()->AddArray(moved);
-  vtkNew<vtkXMLPolyDataWriter> w;
-  w->SetFileName(path.c_str());
-  w->SetInputData(poly);
-  // Inline base64, not an appended section: Debian's ParaView 5.11 (VTK 9.2) cannot read that with
-  // bookworm's expat 2.5.0-1+deb12u2 (examples/README.md, ParaView).
-  w->SetDataModeToBinary();
-  w->SetCompressorTypeToZLib();
-  if (w->Write() != 1) throw std::runtime_error("VTK could not write " + path);
+  return out;
 }
 
 namespace {
@@ -166,7 +133,7 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const FacetHistory& hi
       if (spec.snapshot_interval > 0) next_snapshot = t + spec.snapshot_interval;
       char rel[64];
       std::snprintf(rel, sizeof rel, "particles/particles_%05zu.vtp", steps.size());
-      write_particles_vtp(dir + "/" + rel, s, start, spec.protocol.threshold);
+      write_particles_vtp(dir + "/" + rel, particle_snapshot(s, start, spec.protocol.threshold));
       steps.emplace_back(t, rel);
     };
   }

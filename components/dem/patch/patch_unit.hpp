@@ -7,6 +7,7 @@
 #include <string>
 
 #include "components/dem/patch/patch_protocol.hpp"
+#include "components/output/particles_vtp.hpp"
 #include "components/surface/tape_format.hpp"
 
 namespace tidesurf {
@@ -49,8 +50,9 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const Tape& tape, cons
 PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const FacetHistory& history,
                                const dem::PatchCallbacks& callbacks = {});
 
-/// Write particles as VTK PolyData points (position, radius, velocity, displacement, moved).
-void write_particles_vtp(const std::string& path, const dem::DemSystem& system, const std::vector<Vec3>& start,
-                         double threshold);
+/// A snapshot of the particles for output's write_particles_vtp: positions, radii, velocities,
+/// displacements from `start` (zero when it is empty) and whether each moved by more than
+/// `threshold` radii.
+ParticleSnapshot particle_snapshot(const dem::DemSystem& system, const std::vector<Vec3>& start, double threshold);
 
 }  // namespace tidesurf
