@@ -228,38 +228,57 @@ std::string encounter_key(const PatchProtocol& P, const std::function<Vec3(doubl
   return ekey.hex();
 }
 
-PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& encounter, double t0, double t1,
-                   const std::string& work_dir, const PatchCallbacks& cb) {
-  auto say = [&](const std::string& s) {
+// ---- run_patch's stages: prepare (the bed, or a resumed preparation), tilt, settle, encounter.
+// A run starts from the furthest state it finds: the encounter's checkpoint, else the cached
+// tilted and settled bed, else the bed (built or cached) through prepare, tilt and settle.
+namespace {
+
+/// What every stage of one run_patch uses: the protocol, the callbacks and the simulated time
+/// of the whole protocol (the progress scale).
+struct Stages {
+  const PatchProtocol& P;
+  const PatchCallbacks& cb;
+  double total;  ///< s: tilt, settle and encounter
+
+  void say(const std::string& s) const {
     if (cb.log) cb.log(s);
-  };
-  fs::create_directories(work_dir);
-  if (!P.cache_dir.empty()) fs::create_directories(P.cache_dir);
-  PatchRun run;
-  const Vec3 a0 = encounter(t0);
-  // Progress through the whole protocol. Without the skip, advancing in chunks takes exactly
-  // the steps of one call (the step grid is the same), so cached tilted beds stay valid.
-  const double total = P.tilt_time + P.settle_time + (t1 - t0);
-  auto advance_reporting = [&](DemSystem& s, double t_end, const char* stage,
-                               const std::function<void(const DemSystem&)>& after_chunk) {
+  }
+  /// Advance `s` to t_end in chunks of 60 s of simulated time, calling `after_chunk` and
+  /// reporting progress after each. Without the skip, advancing in chunks takes exactly the
+  /// steps of one call (the step grid is the same), so cached tilted beds stay valid.
+  void advance_reporting(DemSystem& s, double t_end, const char* stage,
+                         const std::function<void(const DemSystem&)>& after_chunk) const {
     const double chunk = 60.0;
     while (s.time() < t_end - 1e-9 * s.dt()) {
       s.advance_to(std::min(t_end, s.time() + chunk));
       after_chunk(s);
       if (cb.progress) cb.progress(std::min(1.0, s.time() / total), stage);
     }
-  };
-  const std::string bkey = bed_key(P);
+  }
+};
 
-  // The encounter's inputs: a checkpoint is resumed only if they are unchanged.
+/// The run's cached states and checkpoints, named by the keys of their inputs.
+struct PatchFiles {
+  std::string bed_key;
+  std::string cache;        ///< the bed cache, or the work folder without one
+  std::string enc_ckpt;     ///< the encounter's checkpoint and its rows, resumed only if the
+  std::string enc_rows;     ///< encounter's inputs are unchanged
+  std::string tilted_path;  ///< the tilted and settled bed (cached)
+  std::string prep_ckpt;    ///< the tilt and settle's checkpoint (per patch, in the work folder)
+};
+
+PatchFiles patch_files(const PatchProtocol& P, const std::function<Vec3(double)>& encounter, const Vec3& a0,
+                       double t0, double t1, const std::string& work_dir) {
+  PatchFiles f;
+  f.bed_key = bed_key(P);
   const std::string ekey = encounter_key(P, encounter, t0, t1);
-  const std::string enc_ckpt = work_dir + "/encounter_" + ekey + ".ckpt";
-  const std::string enc_rows = work_dir + "/encounter_" + ekey + ".rows.csv";
+  f.enc_ckpt = work_dir + "/encounter_" + ekey + ".ckpt";
+  f.enc_rows = work_dir + "/encounter_" + ekey + ".rows.csv";
 
   // Tilted and settled bed: cached by the bed and the initial acceleration (rounded when
   // the reuse shortcut is on).
   Digest tkey;
-  tkey.add(bkey);
+  tkey.add(f.bed_key);
   tkey.add_value(P.tilt_time);
   tkey.add_value(P.settle_time);
   if (shapes_the_tilt(P)) add_shortcuts(tkey, P);  // keys without shortcuts stay as they were
@@ -271,107 +290,156 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     key_a0 = mag * Vec3(std::sin(q), 0, -std::cos(q));
   }
   tkey.add_value(key_a0.x()), tkey.add_value(key_a0.y()), tkey.add_value(key_a0.z());
-  const std::string cache = P.cache_dir.empty() ? work_dir : P.cache_dir;
-  const std::string tilted_path = cache + "/tilted_" + tkey.hex() + ".bed";
+  f.cache = P.cache_dir.empty() ? work_dir : P.cache_dir;
+  f.tilted_path = f.cache + "/tilted_" + tkey.hex() + ".bed";
+  f.prep_ckpt = work_dir + "/prepare_" + tkey.hex() + ".ckpt";
+  return f;
+}
 
-  std::int64_t steps_found = 0;  // steps already in the state this call starts from
-  DemSystem sys = [&]() -> DemSystem {
-    if (fs::exists(enc_ckpt) && fs::exists(enc_rows)) {
-      run.notes += "resumed from " + enc_ckpt + "; ";
-      run.rows = read_moved_csv(enc_rows);
-      // The settled state is the tilted bed's (normally still in the cache).
-      if (fs::exists(tilted_path)) run.settled_kinetic_energy = DemSystem::load(tilted_path).kinetic_energy();
-      DemSystem s = DemSystem::load(enc_ckpt);
-      // The rows are written before the state (below): a run killed between the two left rows
-      // that run past the state's time. Those are dropped; the resumed run records them again.
-      while (run.rows.size() > 1 && run.rows.back().t > s.time() + 0.5 * s.dt()) run.rows.pop_back();
-      steps_found = s.steps_taken();
-      return s;
+/// The encounter's checkpoint and the rows recorded up to it.
+DemSystem resume_encounter(const PatchFiles& f, PatchRun& run) {
+  run.notes += "resumed from " + f.enc_ckpt + "; ";
+  run.rows = read_moved_csv(f.enc_rows);
+  // The settled state is the tilted bed's (normally still in the cache).
+  if (fs::exists(f.tilted_path)) run.settled_kinetic_energy = DemSystem::load(f.tilted_path).kinetic_energy();
+  DemSystem s = DemSystem::load(f.enc_ckpt);
+  // The rows are written before the state (run_encounter): a run killed between the two left
+  // rows that run past the state's time. Those are dropped; the resumed run records them again.
+  while (run.rows.size() > 1 && run.rows.back().t > s.time() + 0.5 * s.dt()) run.rows.pop_back();
+  return s;
+}
+
+/// A tilted and settled bed from the cache (this patch's, or one of its tilt_reuse bin).
+DemSystem reuse_tilted_bed(const PatchFiles& f, PatchRun& run) {
+  run.notes += "reused tilted bed " + f.tilted_path + "; ";
+  DemSystem s = DemSystem::load(f.tilted_path);
+  run.settled_kinetic_energy = s.kinetic_energy();
+  return s;
+}
+
+/// Saves the tilt and settle's state every checkpoint_minutes of wall time (after a chunk).
+class PrepareCheckpoint {
+ public:
+  PrepareCheckpoint(const PatchProtocol& P, const std::string& path)
+      : minutes_(P.checkpoint_minutes), path_(path), last_save_(Clock::now()) {}
+  void operator()(const DemSystem& now) {
+    const double minutes = std::chrono::duration<double>(Clock::now() - last_save_).count() / 60.0;
+    if (minutes_ > 0 && minutes >= minutes_) {
+      now.save(path_);
+      test_kill_at_checkpoint("prepare");
+      last_save_ = Clock::now();
     }
-    if (fs::exists(tilted_path)) {
-      run.notes += "reused tilted bed " + tilted_path + "; ";
-      DemSystem s = DemSystem::load(tilted_path);
-      run.settled_kinetic_energy = s.kinetic_energy();
-      steps_found = s.steps_taken();
-      return s;
-    }
-    // The bed comes before the protocol's clock: its lines ride on the progress at 0 %.
-    BedProgressFn bed_progress;
-    if (cb.progress) bed_progress = [&cb](const std::string& detail) { cb.progress(0.0, detail); };
-    const std::string bed_path = ensure_bed(P, work_dir, &run.bed, cb.log, bed_progress);
-    if (run.bed.steps > 0 && !run.bed.at_rest()) {
-      char m[300];
-      std::snprintf(m, sizeof m,
-                    "warning: the bed did not come to rest (KE %.3g times the rest level when the last settling stage "
-                    "reached its %.0f s limit); the tilt starts from a moving bed",
-                    run.bed.rest_ratio, P.bed.last_stage_max_time);
-      say(m);
-      run.notes += std::string(m) + "; ";
-    }
-    // The tilt and settle of a full-size bed take hours: they checkpoint too (per patch, in
-    // work_dir, so patches preparing the same tilted bed at once never share a file).
-    const std::string prep_ckpt = work_dir + "/prepare_" + tkey.hex() + ".ckpt";
-    const bool resumed = fs::exists(prep_ckpt);
-    DemSystem s = DemSystem::load(bed_path);
-    if (run.bed.depth == 0) run.bed = measure_bed(s);  // loaded from the cache: measure it again
-    run.bed_kinetic_energy = s.kinetic_energy();
-    if (resumed) {
-      s = DemSystem::load(prep_ckpt);
-      run.notes += "resumed from " + prep_ckpt + "; ";
-    }
-    steps_found = s.steps_taken();
-    if (P.threads > 0) s.set_threads(P.threads);
-    if (P.quiescent_all_stages) s.set_quiescent_skip(P.quiescent);  // neither is in the file
-    s.set_self_gravity(P.self_gravity);
-    s.set_active_set(P.active_set);  // the options are not in the file (the flags are)
-    if (!resumed) {
-      if (P.freeze_depth > 0) {  // the frozen flags are in the checkpoint
-        const std::size_t nf = s.freeze_below(run.bed.depth - P.freeze_depth);
-        say("frozen substrate: " + std::to_string(nf) + " of " + std::to_string(s.size()) +
-            " grains deeper than " + std::to_string(P.freeze_depth) + " m below the surface");
-      }
-      s.reset_clock(0.0);
-    }
-    auto last_save = Clock::now();
-    auto checkpoint = [&](const DemSystem& now) {
-      const double minutes = std::chrono::duration<double>(Clock::now() - last_save).count() / 60.0;
-      if (P.checkpoint_minutes > 0 && minutes >= P.checkpoint_minutes) {
-        now.save(prep_ckpt);
-        test_kill_at_checkpoint("prepare");
-        last_save = Clock::now();
-      }
-    };
-    // Tilt, then settle under the facet's initial acceleration.
-    const double T = P.tilt_time;
-    if (s.time() < T - 1e-9 * s.dt()) {
-      s.set_acceleration([a0, T](double t) { return T > 0 ? tilted(a0, t / T) : a0; });
-      char m[200];
-      std::snprintf(m, sizeof m, "tilting to %.2f deg over %.3g h (k_n = %.4g N/m, dt = %.3g s: %.3g steps)%s",
-                    rad_to_deg(patch_slope(a0)),
-                    T / 3600.0, s.k_n(), s.dt(), T / s.dt(), resumed ? ", resumed" : "");
-      say(m);
-      advance_reporting(s, T, "tilt", checkpoint);
-    }
-    s.set_acceleration([a0](double) { return a0; });
-    {
-      char m[64];
-      std::snprintf(m, sizeof m, "settling for %.3g h", P.settle_time / 3600.0);
-      say(m);
-    }
-    advance_reporting(s, T + P.settle_time, "settle", checkpoint);
-    run.settled_kinetic_energy = s.kinetic_energy();
-    s.save(tilted_path);
-    std::error_code ec;
-    fs::remove(prep_ckpt, ec);  // the tilted bed replaces it
-    return s;
-  }();
-  // A run that reused a tilted bed or resumed still reports the bed it stands on.
-  const std::string bed_file = cache + "/bed_" + bkey + ".bed";
-  if (run.bed.depth == 0 && fs::exists(bed_file)) {
-    const DemSystem bed = DemSystem::load(bed_file);
-    run.bed = measure_bed(bed);
-    run.bed_kinetic_energy = bed.kinetic_energy();
   }
+
+ private:
+  double minutes_;
+  std::string path_;
+  Clock::time_point last_save_;
+};
+
+/// Stage "prepare": the bed (built or from the cache), or the state of a preparation killed
+/// in its tilt or settle; the shortcuts set, the substrate frozen and the clock at 0 for a
+/// fresh one. `*resumed`: the state is a preparation checkpoint's.
+DemSystem prepare(const Stages& st, const PatchFiles& f, const std::string& work_dir, PatchRun& run, bool* resumed) {
+  const PatchProtocol& P = st.P;
+  // The bed comes before the protocol's clock: its lines ride on the progress at 0 %.
+  BedProgressFn bed_progress;
+  if (st.cb.progress) bed_progress = [&st](const std::string& detail) { st.cb.progress(0.0, detail); };
+  const std::string bed_path = ensure_bed(P, work_dir, &run.bed, st.cb.log, bed_progress);
+  if (run.bed.steps > 0 && !run.bed.at_rest()) {
+    char m[300];
+    std::snprintf(m, sizeof m,
+                  "warning: the bed did not come to rest (KE %.3g times the rest level when the last settling stage "
+                  "reached its %.0f s limit); the tilt starts from a moving bed",
+                  run.bed.rest_ratio, P.bed.last_stage_max_time);
+    st.say(m);
+    run.notes += std::string(m) + "; ";
+  }
+  // The tilt and settle of a full-size bed take hours: they checkpoint too (per patch, in
+  // work_dir, so patches preparing the same tilted bed at once never share a file).
+  *resumed = fs::exists(f.prep_ckpt);
+  DemSystem s = DemSystem::load(bed_path);
+  if (run.bed.depth == 0) run.bed = measure_bed(s);  // loaded from the cache: measure it again
+  run.bed_kinetic_energy = s.kinetic_energy();
+  if (*resumed) {
+    s = DemSystem::load(f.prep_ckpt);
+    run.notes += "resumed from " + f.prep_ckpt + "; ";
+  }
+  if (P.threads > 0) s.set_threads(P.threads);
+  if (P.quiescent_all_stages) s.set_quiescent_skip(P.quiescent);  // neither is in the file
+  s.set_self_gravity(P.self_gravity);
+  s.set_active_set(P.active_set);  // the options are not in the file (the flags are)
+  if (!*resumed) {
+    if (P.freeze_depth > 0) {  // the frozen flags are in the checkpoint
+      const std::size_t nf = s.freeze_below(run.bed.depth - P.freeze_depth);
+      st.say("frozen substrate: " + std::to_string(nf) + " of " + std::to_string(s.size()) +
+             " grains deeper than " + std::to_string(P.freeze_depth) + " m below the surface");
+    }
+    s.reset_clock(0.0);
+  }
+  return s;
+}
+
+/// Stage "tilt": g turns from the bed normal to the facet's initial acceleration a0 over
+/// tilt_time (what a resumed preparation has not done yet).
+void tilt(const Stages& st, DemSystem& s, const Vec3& a0, bool resumed, PrepareCheckpoint& checkpoint) {
+  const double T = st.P.tilt_time;
+  if (s.time() < T - 1e-9 * s.dt()) {
+    s.set_acceleration([a0, T](double t) { return T > 0 ? tilted(a0, t / T) : a0; });
+    char m[200];
+    std::snprintf(m, sizeof m, "tilting to %.2f deg over %.3g h (k_n = %.4g N/m, dt = %.3g s: %.3g steps)%s",
+                  rad_to_deg(patch_slope(a0)),
+                  T / 3600.0, s.k_n(), s.dt(), T / s.dt(), resumed ? ", resumed" : "");
+    st.say(m);
+    st.advance_reporting(s, T, "tilt", std::ref(checkpoint));
+  }
+}
+
+/// Stage "settle": settle_time under the constant a0, after the tilt.
+void settle(const Stages& st, DemSystem& s, const Vec3& a0, PrepareCheckpoint& checkpoint) {
+  s.set_acceleration([a0](double) { return a0; });
+  {
+    char m[64];
+    std::snprintf(m, sizeof m, "settling for %.3g h", st.P.settle_time / 3600.0);
+    st.say(m);
+  }
+  st.advance_reporting(s, st.P.tilt_time + st.P.settle_time, "settle", std::ref(checkpoint));
+}
+
+/// The state the encounter starts from (or resumes at); `*steps_found`: the steps already in
+/// it. A fresh preparation is cached as the tilted bed, and its checkpoint removed.
+DemSystem encounter_start(const Stages& st, const PatchFiles& f, const Vec3& a0, const std::string& work_dir,
+                          PatchRun& run, std::int64_t* steps_found) {
+  if (fs::exists(f.enc_ckpt) && fs::exists(f.enc_rows)) {
+    DemSystem s = resume_encounter(f, run);
+    *steps_found = s.steps_taken();
+    return s;
+  }
+  if (fs::exists(f.tilted_path)) {
+    DemSystem s = reuse_tilted_bed(f, run);
+    *steps_found = s.steps_taken();
+    return s;
+  }
+  bool resumed = false;
+  DemSystem s = prepare(st, f, work_dir, run, &resumed);
+  *steps_found = s.steps_taken();
+  PrepareCheckpoint checkpoint(st.P, f.prep_ckpt);
+  tilt(st, s, a0, resumed, checkpoint);
+  settle(st, s, a0, checkpoint);
+  run.settled_kinetic_energy = s.kinetic_energy();
+  s.save(f.tilted_path);
+  std::error_code ec;
+  fs::remove(f.prep_ckpt, ec);  // the tilted bed replaces it
+  return s;
+}
+
+/// Stage "encounter": the drive from t0 to t1, a row of moved.csv every record_interval (and a
+/// snapshot), the rows and the state checkpointed every checkpoint_minutes; then the end
+/// state into `run` and the checkpoint removed.
+void run_encounter(const Stages& st, DemSystem& sys, const std::function<Vec3(double)>& encounter, double t0,
+                   double t1, const PatchFiles& f, PatchRun& run) {
+  const PatchProtocol& P = st.P;
+  const PatchCallbacks& cb = st.cb;
   if (P.threads > 0) sys.set_threads(P.threads);
   sys.set_quiescent_skip(P.quiescent);
   sys.set_self_gravity(P.self_gravity);
@@ -396,15 +464,15 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     sys.advance_to(next);
     run.rows.push_back(recorder.record(sys));
     if (cb.snapshot) cb.snapshot(sys.time(), sys, start);
-    if (cb.progress) cb.progress((P.tilt_time + P.settle_time + sys.time() - t0) / total, "encounter");
+    if (cb.progress) cb.progress((P.tilt_time + P.settle_time + sys.time() - t0) / st.total, "encounter");
     double minutes = std::chrono::duration<double>(Clock::now() - last_save).count() / 60.0;
     if (P.checkpoint_minutes > 0 && minutes >= P.checkpoint_minutes) {
       // Rows first, then the state (each file atomic): wherever a kill lands, a checkpoint
       // that exists has rows up to its time at least. The other order could leave a state
       // whose rows stop one record short (a gap in moved.csv after the resume), or, at the
       // first checkpoint, a state without rows, which a rerun would ignore.
-      write_moved_csv(enc_rows, run.rows);
-      sys.save(enc_ckpt);
+      write_moved_csv(f.enc_rows, run.rows);
+      sys.save(f.enc_ckpt);
       test_kill_at_checkpoint("encounter");
       last_save = Clock::now();
     }
@@ -416,6 +484,34 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
     run.radius[i] = sys.radius(i);
     run.displacement[i] = sys.displacement(i);
   }
+  // The encounter is done: its checkpoint is no longer needed.
+  std::error_code ec;
+  fs::remove(f.enc_ckpt, ec);
+  fs::remove(f.enc_rows, ec);
+}
+
+}  // namespace
+
+PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& encounter, double t0, double t1,
+                   const std::string& work_dir, const PatchCallbacks& cb) {
+  fs::create_directories(work_dir);
+  if (!P.cache_dir.empty()) fs::create_directories(P.cache_dir);
+  PatchRun run;
+  const Vec3 a0 = encounter(t0);
+  const Stages st{P, cb, P.tilt_time + P.settle_time + (t1 - t0)};
+  const PatchFiles files = patch_files(P, encounter, a0, t0, t1, work_dir);
+
+  std::int64_t steps_found = 0;  // steps already in the state this call starts from
+  DemSystem sys = encounter_start(st, files, a0, work_dir, run, &steps_found);
+  // A run that reused a tilted bed or resumed still reports the bed it stands on.
+  const std::string bed_file = files.cache + "/bed_" + files.bed_key + ".bed";
+  if (run.bed.depth == 0 && fs::exists(bed_file)) {
+    const DemSystem bed = DemSystem::load(bed_file);
+    run.bed = measure_bed(bed);
+    run.bed_kinetic_energy = bed.kinetic_energy();
+  }
+  run_encounter(st, sys, encounter, t0, t1, files, run);
+
   run.lofted = sys.lofted_count();
   run.steps = sys.steps_taken();
   run.steps_this_run = sys.steps_taken() - steps_found;
@@ -423,12 +519,8 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   run.k_n = sys.k_n();
   run.skipped_time = sys.skipped_time();
   run.slept_grain_steps = sys.slept_grain_steps();
-  run.simulated_time = total;
+  run.simulated_time = st.total;
   run.frozen = sys.frozen_count();
-  // The encounter is done: its checkpoint is no longer needed.
-  std::error_code ec;
-  fs::remove(enc_ckpt, ec);
-  fs::remove(enc_rows, ec);
   return run;
 }
 
