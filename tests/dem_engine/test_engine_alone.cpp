@@ -6,10 +6,10 @@
 
 #include <cmath>
 #include <cstdio>
-#include <cstring>
 #include <vector>
 
 #include "components/dem/engine/dem_system.hpp"
+#include "tests/unit/dem/dem_state_compare.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
@@ -40,11 +40,6 @@ DemSystem lattice() {
   return s;
 }
 
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
 }  // namespace
 
 TEST(DemEngineAlone, SavedAndLoadedRunContinuesBitIdentically) {
@@ -62,13 +57,7 @@ TEST(DemEngineAlone, SavedAndLoadedRunContinuesBitIdentically) {
   resumed.step(T);
 
   ASSERT_GT(straight.floor_contact_count(), 0u);  // the grains landed: contacts were exercised
-  const Particles& p = straight.particles();
-  const Particles& q = resumed.particles();
-  EXPECT_EQ(straight.time(), resumed.time());
-  EXPECT_TRUE(same_bits(p.x, q.x) && same_bits(p.y, q.y) && same_bits(p.z, q.z));
-  EXPECT_TRUE(same_bits(p.vx, q.vx) && same_bits(p.vy, q.vy) && same_bits(p.vz, q.vz));
-  EXPECT_TRUE(same_bits(p.wx, q.wx) && same_bits(p.wy, q.wy) && same_bits(p.wz, q.wz));
-  EXPECT_EQ(straight.contact_count(), resumed.contact_count());
+  tidesurf::dem::testing::expect_identical(straight, resumed);
 }
 
 TEST(DemEngineAlone, SphereAtRestOnTheFloorSinksByItsWeightOverTheStiffness) {

@@ -12,10 +12,12 @@
 
 #include "components/dem/patch/bed_builder.hpp"
 #include "components/dem/engine/dem_system.hpp"
+#include "dem_state_compare.hpp"
 #include "dem_test_util.hpp"
 
 using namespace tidesurf;
 using namespace tidesurf::dem;
+using tidesurf::dem::testing::expect_identical;
 
 namespace {
 
@@ -30,29 +32,6 @@ DemSystem falling_column(std::size_t n = 200) {
     s.set_velocity(i, 0.3 * Vec3(std::sin(1.3 * i), std::cos(2.1 * i), std::sin(0.7 * i + 1)));
   s.set_acceleration(column_field);
   return s;
-}
-
-template <class T>
-bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
-}
-
-void expect_identical(const DemSystem& a, const DemSystem& b) {
-  const Particles& p = a.particles();
-  const Particles& q = b.particles();
-  EXPECT_EQ(a.time(), b.time());
-  EXPECT_EQ(a.steps_taken(), b.steps_taken());
-  EXPECT_TRUE(same_bits(p.x, q.x) && same_bits(p.y, q.y) && same_bits(p.z, q.z));
-  EXPECT_TRUE(same_bits(p.vx, q.vx) && same_bits(p.vy, q.vy) && same_bits(p.vz, q.vz));
-  EXPECT_TRUE(same_bits(p.wx, q.wx) && same_bits(p.wy, q.wy) && same_bits(p.wz, q.wz));
-  EXPECT_TRUE(same_bits(p.fx, q.fx) && same_bits(p.tz, q.tz));
-  EXPECT_TRUE(same_bits(p.ix, q.ix) && same_bits(p.iy, q.iy));
-  EXPECT_EQ(a.contact_count(), b.contact_count());
-  for (std::size_t i = 0; i < a.size(); ++i) {
-    const ContactHistory& h = a.floor_history(i);
-    const ContactHistory& g = b.floor_history(i);
-    ASSERT_EQ(std::memcmp(&h, &g, sizeof h), 0) << "floor history of particle " << i;
-  }
 }
 
 }  // namespace

@@ -1,0 +1,40 @@
+// Bit-for-bit comparison of two DEM states, for the determinism tests (thread counts, resumed
+// runs). Engine headers only, so that test_dem_engine_alone (which links the engine alone)
+// uses it too.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <cstring>
+#include <vector>
+
+#include "components/dem/engine/dem_system.hpp"
+
+namespace tidesurf::dem::testing {
+
+template <class T>
+bool same_bits(const std::vector<T>& a, const std::vector<T>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(T)) == 0;
+}
+
+/// Time, step count, positions, velocities, spins, forces, cell indices, contact count and
+/// floor histories identical to the bit.
+inline void expect_identical(const DemSystem& a, const DemSystem& b) {
+  const Particles& p = a.particles();
+  const Particles& q = b.particles();
+  EXPECT_EQ(a.time(), b.time());
+  EXPECT_EQ(a.steps_taken(), b.steps_taken());
+  EXPECT_TRUE(same_bits(p.x, q.x) && same_bits(p.y, q.y) && same_bits(p.z, q.z));
+  EXPECT_TRUE(same_bits(p.vx, q.vx) && same_bits(p.vy, q.vy) && same_bits(p.vz, q.vz));
+  EXPECT_TRUE(same_bits(p.wx, q.wx) && same_bits(p.wy, q.wy) && same_bits(p.wz, q.wz));
+  EXPECT_TRUE(same_bits(p.fx, q.fx) && same_bits(p.tz, q.tz));
+  EXPECT_TRUE(same_bits(p.ix, q.ix) && same_bits(p.iy, q.iy));
+  EXPECT_EQ(a.contact_count(), b.contact_count());
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    const ContactHistory& h = a.floor_history(i);
+    const ContactHistory& g = b.floor_history(i);
+    ASSERT_EQ(std::memcmp(&h, &g, sizeof h), 0) << "floor history of particle " << i;
+  }
+}
+
+}  // namespace tidesurf::dem::testing
