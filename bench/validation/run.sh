@@ -12,7 +12,7 @@ variants=${1:-"full half_box tilt_reuse skip_fine short_prep"}
 seeds=${2:-"1 2 3 4 5"}
 contact=${CONTACT:-seed_table} prep=${PREP:-poured} box=${BOX:-8} count=${COUNT:-7141}
 slope=${SLOPE:-38} rise=${RISE:-1.5} jobs=${JOBS:-2}
-# Rows of an earlier contact law (column law; components/dem/contact_model.hpp) are not reused.
+# Rows of an earlier contact law (column law; components/dem/engine/contact_model.hpp) are not reused.
 law=${LAW:-2}
 # TOOL=<a copied patch_validation binary>: a queue of long runs keeps one engine while the tree
 # is edited and rebuilt (otherwise the tool is built from the tree first).
