@@ -43,21 +43,9 @@ DemSystem lattice() {
 }  // namespace
 
 TEST(DemEngineAlone, SavedAndLoadedRunContinuesBitIdentically) {
-  const long T = 3000;
-  DemSystem straight = lattice();
-  straight.step(2 * T);
-
-  DemSystem first = lattice();
-  first.step(T);
-  const std::string path = ::testing::TempDir() + "dem_engine_alone.bin";
-  first.save(path);
-  DemSystem resumed = DemSystem::load(path);
-  std::remove(path.c_str());
-  resumed.set_acceleration(field);
-  resumed.step(T);
-
-  ASSERT_GT(straight.floor_contact_count(), 0u);  // the grains landed: contacts were exercised
-  tidesurf::dem::testing::expect_identical(straight, resumed);
+  const DemSystem straight = tidesurf::dem::testing::expect_resume_is_bit_identical(
+      lattice, field, 3000, ::testing::TempDir() + "dem_engine_alone.bin");
+  EXPECT_GT(straight.floor_contact_count(), 0u);  // the grains landed: contacts were exercised
 }
 
 TEST(DemEngineAlone, SphereAtRestOnTheFloorSinksByItsWeightOverTheStiffness) {

@@ -5,7 +5,9 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstring>
+#include <string>
 #include <vector>
 
 #include "components/dem/engine/dem_system.hpp"
@@ -35,6 +37,24 @@ inline void expect_identical(const DemSystem& a, const DemSystem& b) {
     const ContactHistory& g = b.floor_history(i);
     ASSERT_EQ(std::memcmp(&h, &g, sizeof h), 0) << "floor history of particle " << i;
   }
+}
+
+/// The resume check: `make()` run 2 T steps straight, and run T steps, saved to `path`, loaded,
+/// given `field` again (not stored) and run T more, end in identical states. Returns the
+/// straight run, for the caller to assert that it exercised what it tests.
+template <class Make, class Field>
+DemSystem expect_resume_is_bit_identical(Make make, Field field, long T, const std::string& path) {
+  DemSystem straight = make();
+  straight.step(2 * T);
+  DemSystem first = make();
+  first.step(T);
+  first.save(path);
+  DemSystem resumed = DemSystem::load(path);
+  std::remove(path.c_str());
+  resumed.set_acceleration(field);
+  resumed.step(T);
+  expect_identical(straight, resumed);
+  return straight;
 }
 
 }  // namespace tidesurf::dem::testing

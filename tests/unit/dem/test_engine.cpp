@@ -84,20 +84,9 @@ TEST(DemEngine, SeedTableCheckpointResumeIsBitIdentical) {
 }
 
 TEST(DemEngine, CheckpointResumeIsBitIdentical) {
-  const long T = 8000;
-  DemSystem straight = falling_column();
-  straight.step(2 * T);
-
-  DemSystem first = falling_column();
-  first.step(T);
-  const std::string path = ::testing::TempDir() + "dem_resume.bin";
-  first.save(path);
-  DemSystem resumed = DemSystem::load(path);
-  resumed.set_acceleration(column_field);
-  resumed.step(T);
-  ASSERT_GT(straight.contact_count(), 60u);
-  expect_identical(straight, resumed);
-  std::remove(path.c_str());
+  const DemSystem straight = tidesurf::dem::testing::expect_resume_is_bit_identical(
+      [] { return falling_column(); }, column_field, 8000, ::testing::TempDir() + "dem_resume.bin");
+  EXPECT_GT(straight.contact_count(), 60u);  // the test exercised contacts
 }
 
 /// Mean index distance |i - j| over the touching pairs (how far apart partners are in memory).
