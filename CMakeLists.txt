@@ -150,7 +150,12 @@ foreach(family IN LISTS TIDESURF_FAMILIES)
   add_library(tidesurf_${family} OBJECT ${_src})
   tidesurf_library_code(tidesurf_${family})
   target_link_libraries(tidesurf_${family} PUBLIC tidesurf_framework SUNDIALS::cvode
-                        ${VTK_LIBRARIES} ZLIB::ZLIB PRIVATE tidesurf_warnings)
+                        ZLIB::ZLIB PRIVATE tidesurf_warnings)
+  # VTK only where a family writes VTK files (output; resurfacing's maps), PRIVATE: no VTK
+  # header is in a family's headers, so the others compile without it (the link still gets it).
+  if(family STREQUAL "output" OR family STREQUAL "resurfacing")
+    target_link_libraries(tidesurf_${family} PRIVATE ${VTK_LIBRARIES})
+  endif()
   foreach(dep IN LISTS TIDESURF_FAMILY_DEPS_${family})
     target_link_libraries(tidesurf_${family} PUBLIC tidesurf_${dep})
   endforeach()
