@@ -4,9 +4,7 @@
 // energy criterion) the slope of its free surface is fitted on both flanks. Compare with the tilted-bed failure
 // angle of bench/dem_vs_lammps/friction_angle.cpp (docs/dem.md "Friction angle").
 //   angle_of_repose [N=600] [mu_r=1.05] [g=1e-3] [Lx=10] [src_w=1.0] [seed=1] [out.bin]
-// Built by hand like the other friction tools:
-//   g++ -O3 -fno-math-errno -DNDEBUG -std=c++17 -fopenmp -I. -I/usr/include/eigen3 bench/friction/angle_of_repose.cpp
-//     components/dem/engine/*.cpp components/dem/patch/{bed_builder,rubble_pile}.cpp framework/{json,errors}.cpp -lz -o aor
+// CMake target angle_of_repose (bench/CMakeLists.txt): cmake --build build/release --target angle_of_repose
 // Surface: highest grain top (z + R) per x-bin of width R_max; flank = bins between the
 // peak and the toe whose height lies in [0.2, 0.8] of the peak height (excludes the rounded
 // top and the toe); least-squares line through those (x, top) points; angle = atan|slope|.

@@ -1,5 +1,6 @@
 // Build a settled bed in an L x L box (seed 1, default DemParams/BedSpec apart from box and count):
 //   build_bed L COUNT [verbose]  -> writes L_bed.bin. Used for the deeper-bed friction-angle run.
+// CMake target build_bed (bench/CMakeLists.txt).
 #include "components/dem/patch/bed_builder.hpp"
 #include <cstdio>
 #include <chrono>
