@@ -47,10 +47,7 @@
 // speed 0.002 m/s), the full protocol lengths (4 h tilt, 2 h settle, 6 h encounter) unless the
 // env says otherwise, |g| = 2.5e-5 m/s^2 constant, the slope rising by RISE_DEG as a Gaussian of
 // 30 min sigma centred in the window, downslope direction fixed (+x).
-// Build by hand like the other DEM tools (bench/shortcuts/run.sh does it):
-//   g++ -O3 -fno-math-errno -DNDEBUG -std=c++17 -fopenmp -I. -I/usr/include/eigen3 bench/shortcuts/shortcut_error.cpp
-//     components/dem/engine/*.cpp components/dem/patch/{bed_builder,rubble_pile,patch_protocol}.cpp
-//     framework/{digest,json,errors}.cpp -lz -o shortcut_error
+// CMake target shortcut_error (bench/CMakeLists.txt; bench/shortcuts/run.sh builds it).
 #include <chrono>
 #include <cmath>
 #include <cstdio>
