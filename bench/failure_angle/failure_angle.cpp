@@ -95,6 +95,22 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "failure_angle: sleep=%s: use off, coarse or fine\n", a.at("sleep").c_str());
     return 2;
   }
+  // The trace file is checked and opened before the bed is built (minutes), not after.
+  std::FILE* trace = nullptr;
+  const double trace_every = number(a, "trace_every");
+  if (!a.at("trace").empty()) {
+    if (!(trace_every > 0)) {
+      std::fprintf(stderr, "failure_angle: trace_every=%g: need > 0 s\n", trace_every);
+      return 2;
+    }
+    trace = std::fopen(a.at("trace").c_str(), "w");
+    if (!trace) {
+      std::fprintf(stderr, "failure_angle: trace=%s: cannot write\n", a.at("trace").c_str());
+      return 2;
+    }
+    std::fprintf(trace, "t_s,deg,asleep,sleeps,touch_wakes,drive_wakes,slept_KE_J,"
+                        "wake_kick_J,kinetic_J,elastic_J,work_J,work_total_J,growth_J,scale_J,growth_rel\n");
+  }
   spec.stage_gravity.back() = g;
   try {
     spec.preparation = parse_bed_preparation(a.at("prep"));
@@ -164,21 +180,6 @@ int main(int argc, char** argv) {
   const double step_rad = deg_to_rad(0.5);
   std::printf("# deg moved_frac KE_over_MgRmin\n");
   std::string stopped;
-  std::FILE* trace = nullptr;
-  const double trace_every = number(a, "trace_every");
-  if (!a.at("trace").empty()) {
-    if (!(trace_every > 0)) {
-      std::fprintf(stderr, "failure_angle: trace_every=%g: need > 0 s\n", trace_every);
-      return 2;
-    }
-    trace = std::fopen(a.at("trace").c_str(), "w");
-    if (!trace) {
-      std::fprintf(stderr, "failure_angle: trace=%s: cannot write\n", a.at("trace").c_str());
-      return 2;
-    }
-    std::fprintf(trace, "t_s,deg,asleep,sleeps,touch_wakes,drive_wakes,slept_KE_J,"
-                        "wake_kick_J,kinetic_J,elastic_J,work_J,work_total_J,growth_J,scale_J,growth_rel\n");
-  }
   // Steps to `t`, writing a trace row every trace_every s on the way.
   auto advance = [&](double t) {
     if (!trace) return s.advance_to(t);

@@ -12,6 +12,8 @@ path = sys.argv[1]
 window = float(sys.argv[2]) if len(sys.argv) > 2 else 1.0
 from_deg = float(sys.argv[3]) if len(sys.argv) > 3 else 0.0
 rows = [r for r in csv.DictReader(open(path)) if float(r["deg"]) >= from_deg]
+if len(rows) < 2:
+    sys.exit(f"{path}: fewer than two trace rows at or above {from_deg:g} deg (a failure_angle trace=<csv>?)")
 work_key = "work_total_J" if "work_total_J" in rows[0] else "work_J"
 pos, worst, n, gain = 0, None, 0, 0.0
 last = rows[0]

@@ -215,10 +215,11 @@ class DemSystem {
   /// Contact history of touching pair (i, j), or nullptr when they do not touch.
   const ContactHistory* contact_history(std::size_t i, std::size_t j) const;
   const ContactHistory& floor_history(std::size_t i) const { return floor_hist_[i]; }
-  /// Work done on the particles by the external acceleration since construction/load, J.
+  /// Work done on the particles by the external acceleration since the energy account's
+  /// reference, minus the kinetic energy the active set zeroed at sleeps, J.
   double external_work() const { return work_; }
-  /// The same work summed since construction or load, never restarted (diagnostics: the energy
-  /// account's reference restarts at interventions, this does not; not in checkpoints), J.
+  /// The external acceleration's work alone, summed since construction or load and never
+  /// restarted (diagnostics; not in checkpoints), J.
   double external_work_total() const { return work_total_; }
   /// Mechanical energy minus its value at the last reference minus the external work since
   /// then, J: what the energy check compares with its tolerance (never positive beyond the

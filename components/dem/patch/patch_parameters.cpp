@@ -96,7 +96,8 @@ void declare_patch_parameters(ParameterSet& p) {
   p.real("sleep_speed", "m/s", text(a.sleep_speed, "m/s"),
          "Shortcut, NOT validated and off by default: on one near-failure bed (4 m, seed 1, 38.5 deg; no "
          "bed-to-bed spread measured; contact law 1) it moved 54 grains where the full run moved 8 (31 with 5x "
-         "finer thresholds) (docs/accuracy-vs-speed.md \"Near failure\"). "
+         "finer thresholds); in the tilt alone (contact law 2, 5 bed seeds) it moved the failure angle by at most "
+         "1 deg per seed, inside the beds' 0.7-3.8 deg spread (docs/accuracy-vs-speed.md \"Near failure\"). "
          "The active set: a grain slower than this (translation and "
          "R|w|) whose net acceleration |F/m + g| is below sleep_acceleration |g| at sleep_checks consecutive checks "
          "sleeps: held fixed, its contacts kept; it wakes when the drive or an awake neighbour disturbs it "

@@ -250,8 +250,9 @@ TEST(ActiveSet, ARestingColumnFallsAsleepAndStaysWhereTheFullRunKeepsIt) {
 
 // A sleeper hit by a moving grain wakes at the first touching step and takes the impulse: it
 // wakes with the force of that state and the step's second half kick, so how far it is pushed
-// is the full run's to 0.1 % (1.133 against 1.134 mm measured; 1.116 mm when a woken grain
-// kept the force it fell asleep with and missed that half kick).
+// is the full run's to 0.1 % (contact law 2: 1.140 against 1.141 mm measured; law 1: 1.133
+// against 1.134 mm, and 1.116 mm when a woken grain kept the force it fell asleep with and
+// missed that half kick).
 TEST(ActiveSet, ASleeperHitByAMovingGrainWakesAndTakesTheImpulse) {
   const DemParams p = floor_params();
   auto pair_on_floor = [&]() {
@@ -324,6 +325,8 @@ TEST(ActiveSet, SleepWakeCyclesKeepTheEnergyAccount) {
   std::size_t wakes = 0, peak_asleep = 0;
   std::vector<bool> was(fast.size(), false);
   for (DemSystem* s : {&full, &fast}) s->set_acceleration(rocking);
+  fast.advance_to(4.0);
+  const double scale_at_start = fast.energy_scale();
   for (double t = 4.05; t < 16.0; t += 0.05) {
     full.advance_to(t);
     fast.advance_to(t);
@@ -346,6 +349,8 @@ TEST(ActiveSet, SleepWakeCyclesKeepTheEnergyAccount) {
   EXPECT_GE(y.touch_wakes + y.drive_wakes, static_cast<std::int64_t>(wakes));
   EXPECT_GE(y.sleeps, y.touch_wakes + y.drive_wakes);
   EXPECT_GT(y.slept_kinetic_energy, 0.0);
+  // The sleeps did not restart the account: its scale only grows (a restart resets it).
+  EXPECT_GE(fast.energy_scale(), scale_at_start);
   EXPECT_GT(y.wake_kick_energy, 0.0);
   EXPECT_EQ(full.active_tally().sleeps, 0);
 }
