@@ -1,6 +1,8 @@
 // Running the built `tidesurf` binary from tests, as a user would.
 #pragma once
 
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
 #include <sys/wait.h>
 
 #include <cstdio>
@@ -80,5 +82,16 @@ inline std::vector<std::vector<double>> read_csv(const std::string& path, std::s
 }
 
 inline std::string source(const std::string& rel) { return std::string(TIDESURF_SOURCE_DIR) + "/" + rel; }
+
+/// Both `validate` and `run` refuse `scenario` (given `args` after it, e.g. "--out DIR --set ..."):
+/// exit 2, with every one of `expected` in the message. The refusal must not depend on the verb.
+inline void expect_both_refuse(const std::string& scenario, const std::string& args,
+                               const std::vector<std::string>& expected) {
+  for (const char* cmd : {"validate", "run"}) {
+    Result r = run(std::string(cmd) + " " + scenario + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << cmd << " " << scenario << " " << args << ": " << r.output;
+    for (const auto& e : expected) EXPECT_THAT(r.output, ::testing::HasSubstr(e)) << cmd << " " << scenario;
+  }
+}
 
 }  // namespace tidesurf::testing_cli

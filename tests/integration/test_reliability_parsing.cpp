@@ -39,12 +39,7 @@ std::string alias_bomb() {
 TEST(ReliabilityParsing, SelfReferencingAliasInSetIsExit2NotACrash) {
   std::string dir = temp_dir("rel_alias_set");
   std::string s = write(dir + "/s.yaml", kBase);
-  for (const char* cmd : {"validate", "run"}) {
-    Result r = run(std::string(cmd) + " " + s + " --out " + dir + "/out --set 'components.earth.v_inf=&a [*a]'");
-    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
-    EXPECT_THAT(r.output, HasSubstr("--set"));
-    EXPECT_THAT(r.output, HasSubstr("nests deeper than"));
-  }
+  expect_both_refuse(s, "--out " + dir + "/out --set 'components.earth.v_inf=&a [*a]'", {"--set", "nests deeper than"});
 }
 
 TEST(ReliabilityParsing, AliasBombInSetIsExit2) {
@@ -60,12 +55,7 @@ TEST(ReliabilityParsing, AliasesInSweepCasesAreExit2AtTheirLine) {
   std::string self = write(dir + "/self.yaml", kBase + "sweep:\n  cases:\n    a: {components.earth.v_inf: &x [*x]}\n");
   std::string bomb = write(dir + "/bomb.yaml", kBase + "sweep:\n  cases:\n    a: {components.earth.v_inf: " +
                                                    alias_bomb() + "}\n");
-  for (const auto& s : {self, bomb})
-    for (const char* cmd : {"validate", "run"}) {
-      Result r = run(std::string(cmd) + " " + s + " --out " + dir + "/out");
-      EXPECT_EQ(r.exit_code, 2) << cmd << " " << s << ": " << r.output;
-      EXPECT_THAT(r.output, HasSubstr(s + ":9:")) << cmd;
-    }
+  for (const auto& s : {self, bomb}) expect_both_refuse(s, "--out " + dir + "/out", {s + ":9:"});
 }
 
 TEST(ReliabilityParsing, DuplicateKeysAreExit2WithBothLines) {
@@ -134,12 +124,7 @@ TEST(ReliabilityParsing, EmptySweepsAndFolderEscapingCaseNamesAreExit2) {
                         Case{"sweep:\n  cases:\n    ../x: {components.earth.v_inf: 6 km/s}\n", ":9:",
                              "may not be empty or start with '.'"}}) {
     std::string s = write(dir + "/s.yaml", kBase + c.sweep);
-    for (const char* cmd : {"validate", "run"}) {
-      Result r = run(std::string(cmd) + " " + s + " --out " + dir + "/out");
-      EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
-      EXPECT_THAT(r.output, HasSubstr(s + c.line)) << c.sweep;
-      EXPECT_THAT(r.output, HasSubstr(c.expect));
-    }
+    expect_both_refuse(s, "--out " + dir + "/out", {s + c.line, c.expect});
     EXPECT_FALSE(std::filesystem::exists(dir + "/out/out.csv")) << "nothing may run: " << c.sweep;
   }
 }
@@ -150,33 +135,20 @@ TEST(ReliabilityParsing, ANulByteInTheFileIsExit2AtItsPlace) {
   std::string text = kBase;
   text.replace(text.find("600 s"), 5, std::string("600") + '\0' + " s");
   std::string s = write(dir + "/s.yaml", text);
-  for (const char* cmd : {"validate", "run"}) {
-    Result r = run(std::string(cmd) + " " + s + " --out " + dir + "/out");
-    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
-    EXPECT_THAT(r.output, HasSubstr(s + ":1:41"));
-    EXPECT_THAT(r.output, HasSubstr("control character 0x00 (NUL)"));
-  }
+  expect_both_refuse(s, "--out " + dir + "/out", {s + ":1:41", "control character 0x00 (NUL)"});
 }
 
 TEST(ReliabilityParsing, AFolderGivenAsTheScenarioIsNamedAsAFolder) {
   // Before: "a scenario is a YAML map", as if the file were empty.
   std::string dir = temp_dir("rel_folder_scenario");
   std::filesystem::create_directories(dir + "/s.yaml");
-  for (const char* cmd : {"validate", "run"}) {
-    Result r = run(std::string(cmd) + " " + dir + "/s.yaml --out " + dir + "/out");
-    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
-    EXPECT_THAT(r.output, HasSubstr("s.yaml' is a folder; give the scenario's .yaml file"));
-  }
+  expect_both_refuse(dir + "/s.yaml", "--out " + dir + "/out", {"s.yaml' is a folder; give the scenario's .yaml file"});
 }
 
 TEST(ReliabilityParsing, ThreadCountsAreCappedWithAClearMessage) {
   std::string dir = temp_dir("rel_threads");
   std::string s = write(dir + "/s.yaml", kBase);
-  for (const char* cmd : {"validate", "run"}) {
-    Result r = run(std::string(cmd) + " " + s + " --out " + dir + "/out --set run.threads=100000");
-    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
-    EXPECT_THAT(r.output, HasSubstr("run.threads = 100000 is more than 8 x the"));
-  }
+  expect_both_refuse(s, "--out " + dir + "/out --set run.threads=100000", {"run.threads = 100000 is more than 8 x the"});
   Result r = run("validate " + s + " --set run.threads=2");
   EXPECT_EQ(r.exit_code, 0) << r.output;
 }

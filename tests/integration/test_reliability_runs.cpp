@@ -31,14 +31,8 @@ const std::string kBase =
 TEST(ReliabilityRuns, StepCountsAreBoundedAndCannotOverflow) {
   std::string dir = temp_dir("rel_steps");
   std::string s = write(dir + "/s.yaml", kBase);
-  for (const char* cmd : {"validate", "run"}) {
-    Result r = run(std::string(cmd) + " " + s + " --out " + dir + "/a --set 'time.stop=1e18 h'");
-    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
-    EXPECT_THAT(r.output, HasSubstr("more than run.max_steps = 1000000"));
-    r = run(std::string(cmd) + " " + s + " --out " + dir + "/b --set 'time.sync=1e-9 s'");
-    EXPECT_EQ(r.exit_code, 2) << cmd << ": " << r.output;
-    EXPECT_THAT(r.output, HasSubstr("2.16e+13 sync intervals"));
-  }
+  expect_both_refuse(s, "--out " + dir + "/a --set 'time.stop=1e18 h'", {"more than run.max_steps = 1000000"});
+  expect_both_refuse(s, "--out " + dir + "/b --set 'time.sync=1e-9 s'", {"2.16e+13 sync intervals"});
   EXPECT_FALSE(fs::exists(dir + "/a/trajectory.csv"));
   // The limits are parameters: a deliberately long run raises them, and the output estimate
   // refuses next.
@@ -139,12 +133,7 @@ TEST(ReliabilityRuns, OutputNamesCannotCollideOrLeaveTheRunFolder) {
   };
   for (const auto& c : {Case{manifest, "which the run itself writes"}, Case{twice, "would both write trajectory.csv"},
                         Case{escape, "leaves the run folder"}, Case{absolute, "is an absolute path"}}) {
-    for (const char* cmd : {"validate", "run"}) {
-      Result r = run(std::string(cmd) + " " + c.file + " --out " + dir + "/out/x");
-      EXPECT_EQ(r.exit_code, 2) << cmd << " " << c.file << ": " << r.output;
-      EXPECT_THAT(r.output, HasSubstr(c.message)) << c.file;
-      EXPECT_THAT(r.output, HasSubstr(c.file + ":5:")) << "names the line of the output";
-    }
+    expect_both_refuse(c.file, "--out " + dir + "/out/x", {c.message, c.file + ":5:"});  // :5: the output's line
   }
   EXPECT_FALSE(fs::exists(dir + "/x.csv"));
   EXPECT_FALSE(fs::exists(dir + "/abs.csv"));
