@@ -236,6 +236,20 @@ TriangleMesh read_mesh(const std::string& path, const MeshReadOptions& options) 
   return mesh;
 }
 
+namespace {
+/// A TetGen .node or .face file: its lines and the record count its header announces (checked
+/// against the lines there are). `what` is "node" or "face".
+std::vector<Line> read_tetgen_table(const std::string& path, const std::string& what, long& count) {
+  std::vector<Line> lines = read_lines(path);
+  if (lines.empty()) throw MeshError(path + ": empty TetGen " + what + " file");
+  count = std::strtol(lines[0].tokens[0].c_str(), nullptr, 10);
+  if (count <= 0 || static_cast<long>(lines.size()) < 1 + count)
+    throw MeshError(where(path, lines[0].number) + "header announces " + lines[0].tokens[0] + " " + what +
+                    "s but the file has " + std::to_string(lines.size() - 1) + " " + what + " lines");
+  return lines;
+}
+}  // namespace
+
 TriangleMesh read_tetgen(const std::string& node_path, const std::string& face_path,
                          double length_scale) {
   check_scale(length_scale, node_path);
@@ -244,13 +258,8 @@ TriangleMesh read_tetgen(const std::string& node_path, const std::string& face_p
   mesh.format = "tetgen";
   mesh.length_scale = length_scale;
 
-  const std::vector<Line> nodes = read_lines(node_path);
-  if (nodes.empty()) throw MeshError(node_path + ": empty TetGen node file");
-  const long nv = std::strtol(nodes[0].tokens[0].c_str(), nullptr, 10);
-  if (nv <= 0 || static_cast<long>(nodes.size()) < 1 + nv)
-    throw MeshError(where(node_path, nodes[0].number) + "header announces " +
-                    nodes[0].tokens[0] + " nodes but the file has " +
-                    std::to_string(nodes.size() - 1) + " node lines");
+  long nv = 0, nf = 0;
+  const std::vector<Line> nodes = read_tetgen_table(node_path, "node", nv);
   long node_base = -1;
   for (long i = 1; i <= nv; ++i) {
     const Line& l = nodes[i];
@@ -262,13 +271,7 @@ TriangleMesh read_tetgen(const std::string& node_path, const std::string& face_p
     mesh.vertices.push_back(parse_vertex(l.tokens, 1, node_path, l.number, length_scale));
   }
 
-  const std::vector<Line> faces = read_lines(face_path);
-  if (faces.empty()) throw MeshError(face_path + ": empty TetGen face file");
-  const long nf = std::strtol(faces[0].tokens[0].c_str(), nullptr, 10);
-  if (nf <= 0 || static_cast<long>(faces.size()) < 1 + nf)
-    throw MeshError(where(face_path, faces[0].number) + "header announces " +
-                    faces[0].tokens[0] + " faces but the file has " +
-                    std::to_string(faces.size() - 1) + " face lines");
+  const std::vector<Line> faces = read_tetgen_table(face_path, "face", nf);
   std::vector<std::array<long, 3>> raw;
   for (long i = 1; i <= nf; ++i) {
     const Line& l = faces[i];

@@ -171,16 +171,7 @@ void CvodePropagator::record_step(double t_right) {
 }
 
 void CvodePropagator::advance_to(double t) {
-  if (!initialized_) throw SpinError(describe() + ": advance_to() called before initialize()");
-  const double t_end = span().second;
-  if (!(t >= t_end)) {
-    std::ostringstream m;
-    m.precision(17);
-    m << describe() << ": advance_to(" << t << " s) is before the end of the span (" << t_end
-      << " s); propagators only move forward";
-    throw SpinError(m.str());
-  }
-  if (t == t_end) return;
+  if (!needs_advance(t)) return;
   Impl& im = *impl_;
   int flag = 0;
   if (opt_.exact_sync_points) {

@@ -50,16 +50,8 @@ void Rk4Propagator::initialize(double t0, const Quat& q0, const Vec3& w0) {
 }
 
 void Rk4Propagator::advance_to(double t) {
-  if (!initialized_) throw SpinError(describe() + ": advance_to() called before initialize()");
-  const double t_from = t_.back();
-  if (!(t >= t_from)) {
-    std::ostringstream m;
-    m.precision(17);
-    m << describe() << ": advance_to(" << t << " s) is before the end of the span (" << t_from
-      << " s); propagators only move forward";
-    throw SpinError(m.str());
-  }
-  if (t == t_from) return;
+  if (!needs_advance(t)) return;
+  const double t_from = t_.back();  // the span's end
   // Fewest equal steps <= step (the 1e-12 keeps t - t_from = k*step from rounding up to k+1).
   const double nd = std::ceil((t - t_from) / opt_.step * (1.0 - 1e-12));
   if (!(nd <= double(opt_.max_num_steps))) {

@@ -8,6 +8,18 @@
 
 namespace tidesurf {
 
+bool SpinPropagator::needs_advance(double t) const {
+  if (!initialized_) throw SpinError(describe() + ": advance_to() called before initialize()");
+  if (!(t >= t_end_)) {
+    std::ostringstream m;
+    m.precision(17);
+    m << describe() << ": advance_to(" << t << " s) is before the end of the span (" << t_end_
+      << " s); propagators only move forward";
+    throw SpinError(m.str());
+  }
+  return t > t_end_;
+}
+
 SpinState SpinPropagator::at(double t) const {
   if (!initialized_) throw SpinError(describe() + ": at() called before initialize()");
   // A relative slack of a few ulps lets callers ask for the exact boundary times they passed

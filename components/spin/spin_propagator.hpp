@@ -45,6 +45,9 @@ class SpinPropagator {
  protected:
   /// Fill y[0..6] = (q_wxyz, w) at t, t inside the span (already checked).
   virtual void interpolate(double t, double* y) const = 0;
+  /// advance_to()'s checks, shared by every propagator: initialised, and t not before the end
+  /// of the span (propagators only move forward). False when t is the end: nothing to do.
+  bool needs_advance(double t) const;
   void set_span(double t_begin, double t_end) {
     t_begin_ = t_begin;
     t_end_ = t_end;

@@ -4,13 +4,7 @@
 #include "tests/fuzz/fuzz_common.hpp"
 
 TIDESURF_FUZZ_TARGET(bed) {
-  using namespace tidesurf;
   using namespace tidesurf::dem;
-  std::string path = fuzz::as_file(data, size, ".bed");
-  try {
-    DemSystem s = DemSystem::load(path);
-    (void)s;
-  } catch (const DemFileError&) {
-  }
-  return 0;
+  return tidesurf::fuzz::reads_or_rejects<DemFileError>(data, size, ".bed",
+                                                        [](const std::string& p) { (void)DemSystem::load(p); });
 }

@@ -27,6 +27,18 @@ inline std::string as_file(const uint8_t* data, size_t size, const std::string& 
   return path;
 }
 
+/// The rule for a file reader: `read(path)` on the input either returns or throws its documented
+/// error `Error`; anything else propagates (an uncaught exception is a finding).
+template <class Error, class Read>
+int reads_or_rejects(const uint8_t* data, size_t size, const std::string& suffix, Read read) {
+  const std::string path = as_file(data, size, suffix);
+  try {
+    read(path);
+  } catch (const Error&) {
+  }
+  return 0;
+}
+
 }  // namespace tidesurf::fuzz
 
 // A harness is written once as TIDESURF_FUZZ_TARGET(name) { ... }. Under libFuzzer it is the

@@ -6,11 +6,6 @@
 TIDESURF_FUZZ_TARGET(table) {
   using namespace tidesurf;
   const bool csv = size > 0 && data[0] != '*' && data[0] != 'J';
-  std::string path = fuzz::as_file(data, size, csv ? ".csv" : ".txt");
-  try {
-    VectorTable t = VectorTable::load(path, 0.0);
-    (void)t;
-  } catch (const EphemerisError&) {
-  }
-  return 0;
+  return fuzz::reads_or_rejects<EphemerisError>(data, size, csv ? ".csv" : ".txt",
+                                                [](const std::string& p) { (void)VectorTable::load(p, 0.0); });
 }

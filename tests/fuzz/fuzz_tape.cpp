@@ -4,11 +4,5 @@
 
 TIDESURF_FUZZ_TARGET(tape) {
   using namespace tidesurf;
-  std::string path = fuzz::as_file(data, size, ".bin");
-  try {
-    Tape t = Tape::read(path);
-    (void)t;
-  } catch (const TapeError&) {
-  }
-  return 0;
+  return fuzz::reads_or_rejects<TapeError>(data, size, ".bin", [](const std::string& p) { (void)Tape::read(p); });
 }

@@ -193,8 +193,13 @@ TEST(Propagators, ReadingOutsideTheSpanIsAnError) {
   CvodePropagator cv(model, {});
   Rk4Propagator rk(model, {1.0});
   for (SpinPropagator* p : {static_cast<SpinPropagator*>(&cv), static_cast<SpinPropagator*>(&rk)}) {
+    EXPECT_THROW(p->advance_to(1.0), SpinError) << p->describe() << ": before initialize()";
     p->initialize(0.0, Quat::Identity(), Vec3(0, 0, 1e-4));
     p->advance_to(100.0);
+    const std::size_t steps = p->steps();
+    p->advance_to(100.0);  // the span's end again: nothing to do
+    EXPECT_EQ(p->steps(), steps) << p->describe();
+    EXPECT_THROW(p->advance_to(std::nan("")), SpinError) << p->describe();
     EXPECT_NO_THROW(p->at(100.0));
     EXPECT_THROW(p->at(100.5), SpinError) << p->describe();
     EXPECT_THROW(p->at(-1.0), SpinError) << p->describe();
