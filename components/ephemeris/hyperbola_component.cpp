@@ -74,13 +74,7 @@ void HyperbolaEphemeris::connect(Bus& bus) {
       throw RunError(name() + ": " + e.what());
     }
   };
-  position_ = std::make_shared<FunctionSignal<Vec3>>([state](double t) { return state(t).r; });
-  velocity_ = std::make_shared<FunctionSignal<Vec3>>([state](double t) { return state(t).v; });
-  distance_ = std::make_shared<FunctionSignal<double>>([state](double t) { return state(t).r.norm(); });
-  bus.publish(channel(channels::earth_position), name(), position_);
-  bus.publish(channel(channels::earth_velocity), name(), velocity_);
-  bus.publish(channel(channels::earth_distance), name(), distance_);
-  bus.publish(channel(channels::earth_gm), name(), std::make_shared<ConstantSignal<double>>(orbit_.params().gm));
+  earth_.publish(bus, *this, state, orbit_.params().gm);
 }
 
 void HyperbolaEphemeris::initialize(double) {
@@ -88,9 +82,7 @@ void HyperbolaEphemeris::initialize(double) {
   // (shooting for the attitude at perigee) may. A numerical producer would publish only what
   // it has integrated.
   const double inf = std::numeric_limits<double>::infinity();
-  position_->produced(-inf, inf);
-  velocity_->produced(-inf, inf);
-  distance_->produced(-inf, inf);
+  earth_.produced(-inf, inf);
 }
 
 TIDESURF_REGISTER(HyperbolaEphemeris)

@@ -5,6 +5,7 @@
 #include <limits>
 #include <memory>
 
+#include "components/ephemeris/ephemeris_ports.hpp"
 #include "components/ephemeris/hyperbola_orbit.hpp"
 #include "framework/component.hpp"
 
@@ -20,8 +21,7 @@ class HyperbolaEphemeris : public Component {
  private:
   HyperbolaOrbit orbit_;
   double offset_ = 0.0;  ///< orbit time = bus time + offset (scenario epoch vs perigee epoch)
-  std::shared_ptr<FunctionSignal<Vec3>> position_, velocity_;
-  std::shared_ptr<FunctionSignal<double>> distance_;
+  EarthSignals earth_;
 };
 
 }  // namespace tidesurf

@@ -45,13 +45,7 @@ StateVector TableEphemeris::state(double t) const {
 }
 
 void TableEphemeris::connect(Bus& bus) {
-  position_ = std::make_shared<FunctionSignal<Vec3>>([this](double t) { return state(t).r; });
-  velocity_ = std::make_shared<FunctionSignal<Vec3>>([this](double t) { return state(t).v; });
-  distance_ = std::make_shared<FunctionSignal<double>>([this](double t) { return state(t).r.norm(); });
-  bus.publish(channel(channels::earth_position), name(), position_);
-  bus.publish(channel(channels::earth_velocity), name(), velocity_);
-  bus.publish(channel(channels::earth_distance), name(), distance_);
-  bus.publish(channel(channels::earth_gm), name(), std::make_shared<ConstantSignal<double>>(params_.real("gm")));
+  earth_.publish(bus, *this, [this](double t) { return state(t); }, params_.real("gm"));
   for (const char* c : {channels::earth_position.name, channels::earth_velocity.name, channels::earth_distance.name})
     bus.set_origin(channel(c), "table " + params_.string("file"));
 }
@@ -87,9 +81,7 @@ void TableEphemeris::initialize(double) {
     params_.fail("file", buf);
   }
   // The table has produced exactly its span: reads outside it are errors (exit 1), not extrapolation.
-  position_->produced(table_->t_begin(), table_->t_end());
-  velocity_->produced(table_->t_begin(), table_->t_end());
-  distance_->produced(table_->t_begin(), table_->t_end());
+  earth_.produced(table_->t_begin(), table_->t_end());
   if (table_->t_begin() > ctx_.t_start || table_->t_end() < ctx_.t_stop)
     warn("the table covers " + format_quantity(table_->t_begin(), "h") + " .. " +
         format_quantity(table_->t_end(), "h") + " but the window is " + format_quantity(ctx_.t_start, "h") + " .. " +

@@ -5,6 +5,7 @@
 #include <memory>
 #include <optional>
 
+#include "components/ephemeris/ephemeris_ports.hpp"
 #include "components/ephemeris/vector_table.hpp"
 #include "framework/component.hpp"
 
@@ -21,8 +22,7 @@ class TableEphemeris : public Component {
  private:
   StateVector state(double t) const;
   std::optional<VectorTable> table_;
-  std::shared_ptr<FunctionSignal<Vec3>> position_, velocity_;
-  std::shared_ptr<FunctionSignal<double>> distance_;
+  EarthSignals earth_;
 };
 
 }  // namespace tidesurf

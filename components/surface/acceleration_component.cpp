@@ -167,50 +167,53 @@ void SurfaceAcceleration::finalize() {
   warn(buf);
 }
 
-std::vector<std::pair<std::string, double>> SurfaceAcceleration::summary_values() const {
-  const auto& s = stats_->summaries();
-  const BodyModel& body = *body_.value();
-  double area = 0, mean = 0, up = 0, down = 0, big_area = 0, t_up = 0, t_down = 0;
-  double lofting = 0;
+namespace {
+/// The whole-body figures of the facets' slope statistics (area-weighted over facets with a
+/// slope; lofting counted over all), shared by the console summary and the manifest values.
+struct SlopeFigures {
+  double mean = 0, max_slope = 0, up = 0, down = 0, t_up = 0, t_down = 0, big_area_fraction = 0;
+  std::size_t lofting = 0;
+};
+
+SlopeFigures slope_figures(const std::vector<FacetSlopeSummary>& s, const BodyModel& body) {
+  SlopeFigures f;
+  double area = 0, mean = 0, big_area = 0;
   for (size_t i = 0; i < s.size(); ++i) {
-    lofting += s[i].lofting_ever;
+    f.lofting += s[i].lofting_ever;
     if (std::isnan(s[i].initial_slope)) continue;
     area += body.areas[i];
     mean += body.areas[i] * s[i].initial_slope;
+    f.max_slope = std::max(f.max_slope, s[i].initial_slope);
     if (std::fabs(rad_to_deg(s[i].max_change)) > 0.5) big_area += body.areas[i];
-    if (s[i].max_change > up) up = s[i].max_change, t_up = s[i].t_max_change;
-    if (s[i].max_change < down) down = s[i].max_change, t_down = s[i].t_max_change;
+    if (s[i].max_change > f.up) f.up = s[i].max_change, f.t_up = s[i].t_max_change;
+    if (s[i].max_change < f.down) f.down = s[i].max_change, f.t_down = s[i].t_max_change;
   }
-  return {{"mean_slope_deg", rad_to_deg(mean / area)},
-          {"max_slope_change_max_deg", rad_to_deg(up)},
-          {"max_slope_change_min_deg", rad_to_deg(down)},
-          {"time_of_largest_rise_s", t_up},
-          {"time_of_largest_drop_s", t_down},
-          {"area_fraction_change_above_0.5deg", big_area / area},
-          {"lofting_facets", lofting}};
+  f.mean = mean / area;
+  f.big_area_fraction = big_area / area;
+  return f;
+}
+}  // namespace
+
+std::vector<std::pair<std::string, double>> SurfaceAcceleration::summary_values() const {
+  const SlopeFigures f = slope_figures(stats_->summaries(), *body_.value());
+  return {{"mean_slope_deg", rad_to_deg(f.mean)},
+          {"max_slope_change_max_deg", rad_to_deg(f.up)},
+          {"max_slope_change_min_deg", rad_to_deg(f.down)},
+          {"time_of_largest_rise_s", f.t_up},
+          {"time_of_largest_drop_s", f.t_down},
+          {"area_fraction_change_above_0.5deg", f.big_area_fraction},
+          {"lofting_facets", double(f.lofting)}};
 }
 
 std::vector<std::string> SurfaceAcceleration::summary() const {
-  const auto& s = stats_->summaries();
-  const BodyModel& body = *body_.value();
-  double area = 0, mean = 0, max_slope = 0, max_up = 0, max_down = 0;
-  size_t lofting = 0;
-  for (size_t i = 0; i < s.size(); ++i) {
-    lofting += s[i].lofting_ever;
-    if (std::isnan(s[i].initial_slope)) continue;
-    area += body.areas[i];
-    mean += body.areas[i] * s[i].initial_slope;
-    max_slope = std::max(max_slope, s[i].initial_slope);
-    max_up = std::max(max_up, s[i].max_change);
-    max_down = std::min(max_down, s[i].max_change);
-  }
+  const SlopeFigures f = slope_figures(stats_->summaries(), *body_.value());
   char buf[300];
   std::snprintf(buf, sizeof buf, "%s: area-weighted mean slope %.2f deg, maximum slope %.2f deg, %zu lofting facets%s",
-                name().c_str(), rad_to_deg(mean / area), rad_to_deg(max_slope), lofting, use_tide_ ? "" : " (no tide)");
+                name().c_str(), rad_to_deg(f.mean), rad_to_deg(f.max_slope), f.lofting, use_tide_ ? "" : " (no tide)");
   std::vector<std::string> out{buf};
   if (stats_->samples() > 1) {
     std::snprintf(buf, sizeof buf, "%s: maximum slope change %+.3f .. %+.3f deg over the window", name().c_str(),
-                  rad_to_deg(max_down), rad_to_deg(max_up));
+                  rad_to_deg(f.down), rad_to_deg(f.up));
     out.push_back(buf);
   }
   return out;
