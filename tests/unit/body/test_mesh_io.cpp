@@ -26,6 +26,15 @@ void expect_unit_cube(const TriangleMesh& m, double scale) {
   EXPECT_EQ(m.vertices[6], Vec3(1, 1, 1) * scale);
 }
 
+/// A cube fixture read at `scale` metres per file unit, checked to be the unit cube.
+TriangleMesh read_cube(const std::string& file, double scale) {
+  MeshReadOptions opt;
+  opt.length_scale = scale;
+  TriangleMesh m = read_mesh(kShapes + file, opt);
+  expect_unit_cube(m, scale);
+  return m;
+}
+
 std::string read_error(const std::string& file, MeshReadOptions opt = {}) {
   try {
     read_mesh(kShapes + file, opt);
@@ -46,19 +55,13 @@ TEST(MeshIo, CountsLayoutOneBased) {
 }
 
 TEST(MeshIo, PdsTableZeroBasedWithCrlf) {
-  MeshReadOptions opt;
-  opt.length_scale = 1.0;
-  const TriangleMesh m = read_mesh(kShapes + "formats/cube_0based_crlf.tab", opt);
-  expect_unit_cube(m, 1.0);
+  const TriangleMesh m = read_cube("formats/cube_0based_crlf.tab", 1.0);
   EXPECT_EQ(m.index_base, 0);
   EXPECT_THAT(m.index_base_note, HasSubstr("0-based indices detected"));
 }
 
 TEST(MeshIo, ObjSlashFormsCommentsAndIgnoredKeywords) {
-  MeshReadOptions opt;
-  opt.length_scale = 2.5;
-  const TriangleMesh m = read_mesh(kShapes + "formats/cube_slashes.obj", opt);
-  expect_unit_cube(m, 2.5);
+  const TriangleMesh m = read_cube("formats/cube_slashes.obj", 2.5);
   EXPECT_EQ(m.index_base, 1);
   // Facets keep file order and remember their line: 3 header lines, 8 v, vt, vn, s.
   EXPECT_EQ(m.facet_lines.front(), 15);
