@@ -83,6 +83,13 @@ inline std::vector<std::vector<double>> read_csv(const std::string& path, std::s
 
 inline std::string source(const std::string& rel) { return std::string(TIDESURF_SOURCE_DIR) + "/" + rel; }
 
+/// `tidesurf args` ends with exit `code` and a message holding every one of `expected`.
+inline void expect_exit(int code, const std::string& args, const std::vector<std::string>& expected) {
+  const Result r = run(args);
+  EXPECT_EQ(r.exit_code, code) << args << ": " << r.output;
+  for (const auto& e : expected) EXPECT_THAT(r.output, ::testing::HasSubstr(e)) << args;
+}
+
 /// Both `validate` and `run` refuse `scenario` (given `args` after it, e.g. "--out DIR --set ..."):
 /// exit 2, with every one of `expected` in the message. The refusal must not depend on the verb.
 inline void expect_both_refuse(const std::string& scenario, const std::string& args,

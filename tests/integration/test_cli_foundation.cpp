@@ -91,54 +91,46 @@ TEST(CliFoundation, ReferenceDocIsCurrent) {
 
 TEST(CliFoundation, UnknownTypeIsExit2WithPlaceAndHint) {
   std::string dir = temp_dir("bad_type");
-  Result r = run("run " + scenario_with(dir, "    type: ephemeris.hyperbol\n") + " --out " + dir);
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("s.yaml:4:11: key 'components.earth.type': unknown component type 'ephemeris.hyperbol'; did you mean 'ephemeris.hyperbola'?"));
+  expect_exit(2, "run " + scenario_with(dir, "    type: ephemeris.hyperbol\n") + " --out " + dir,
+              {"s.yaml:4:11: key 'components.earth.type': unknown component type 'ephemeris.hyperbol'; did you mean 'ephemeris.hyperbola'?"});
 }
 
 TEST(CliFoundation, UnknownKeyIsExit2WithDidYouMean) {
   std::string dir = temp_dir("bad_key");
-  Result r = run("run " + scenario_with(dir, "    type: ephemeris.hyperbola\n    perigee_radus: 38000 km\n"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("s.yaml:5:5: key 'components.earth.perigee_radus': unknown key 'perigee_radus'; did you mean 'perigee_radius'?"));
+  expect_exit(2, "run " + scenario_with(dir, "    type: ephemeris.hyperbola\n    perigee_radus: 38000 km\n"),
+              {"s.yaml:5:5: key 'components.earth.perigee_radus': unknown key 'perigee_radus'; did you mean 'perigee_radius'?"});
 }
 
 TEST(CliFoundation, ValueWithoutUnitOrWithWrongDimensionIsExit2) {
   std::string dir = temp_dir("bad_unit");
-  Result r = run("validate " + scenario_with(dir, "    type: ephemeris.hyperbola\n    perigee_radius: 38011.5\n"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("s.yaml:5:5: key 'components.earth.perigee_radius': '38011.5' has no unit; perigee_radius is a length, e.g. '38011.5 km'"));
-  r = run("validate " + scenario_with(dir, "    type: ephemeris.hyperbola\n    v_inf: 5.8 km\n"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("key 'components.earth.v_inf': '5.8 km' is a length but v_inf needs a length/time (e.g. in km/s)"));
-  r = run("validate " + kTrajectory + " --set components.earth.perigee_radius=5.96");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("--set: key 'components.earth.perigee_radius': '5.96' has no unit"));
+  expect_exit(2, "validate " + scenario_with(dir, "    type: ephemeris.hyperbola\n    perigee_radius: 38011.5\n"),
+              {"s.yaml:5:5: key 'components.earth.perigee_radius': '38011.5' has no unit; perigee_radius is a length, e.g. '38011.5 km'"});
+  expect_exit(2, "validate " + scenario_with(dir, "    type: ephemeris.hyperbola\n    v_inf: 5.8 km\n"),
+              {"key 'components.earth.v_inf': '5.8 km' is a length but v_inf needs a length/time (e.g. in km/s)"});
+  expect_exit(2, "validate " + kTrajectory + " --set components.earth.perigee_radius=5.96",
+              {"--set: key 'components.earth.perigee_radius': '5.96' has no unit"});
 }
 
 TEST(CliFoundation, MissingFileIsExit2) {
   std::string dir = temp_dir("missing_file");
-  Result r = run("run " + scenario_with(dir, "    type: ephemeris.table\n    file: horizons_apophis.txt\n"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("s.yaml:5:5: key 'components.earth.file': file not found: " + dir + "/horizons_apophis.txt"));
-  r = run("run " + dir + "/no_such_scenario.yaml");
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("cannot read scenario file"));
+  expect_exit(2, "run " + scenario_with(dir, "    type: ephemeris.table\n    file: horizons_apophis.txt\n"),
+              {"s.yaml:5:5: key 'components.earth.file': file not found: " + dir + "/horizons_apophis.txt"});
+  expect_exit(2, "run " + dir + "/no_such_scenario.yaml",
+              {"cannot read scenario file"});
 }
 
 TEST(CliFoundation, TwoProducersOfOneChannelIsExit2) {
   std::string dir = temp_dir("two_producers");
-  Result r = run("validate " + scenario_with(dir, "    type: ephemeris.hyperbola\n",
-                                             "  earth2:\n    type: ephemeris.hyperbola\n    v_inf: 6 km/s\n"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("s.yaml:8:3: key 'components.earth2': channel 'earth.position' is produced by both 'earth' (line 3) and 'earth2'"));
+  expect_exit(2,
+              "validate " + scenario_with(dir, "    type: ephemeris.hyperbola\n",
+                                          "  earth2:\n    type: ephemeris.hyperbola\n    v_inf: 6 km/s\n"),
+              {"s.yaml:8:3: key 'components.earth2': channel 'earth.position' is produced by both 'earth' (line 3) and 'earth2'"});
 }
 
 TEST(CliFoundation, MalformedYamlIsExit2WithLine) {
   std::string dir = temp_dir("malformed");
-  Result r = run("run " + write(dir + "/s.yaml", "components:\n  earth: {type: ephemeris.hyperbola\n"));
-  EXPECT_EQ(r.exit_code, 2);
-  EXPECT_THAT(r.output, HasSubstr("s.yaml:3:1: malformed YAML"));
+  expect_exit(2, "run " + write(dir + "/s.yaml", "components:\n  earth: {type: ephemeris.hyperbola\n"),
+              {"s.yaml:3:1: malformed YAML"});
 }
 
 TEST(CliFoundation, TableSampledFromTheHyperbolaReproducesIt) {
