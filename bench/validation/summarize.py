@@ -1,0 +1,88 @@
+#!/usr/bin/env python3
+"""The validation table of docs/accuracy-vs-speed.md "Near failure" from
+bench/validation/results.csv: for each drive (contact law, contact, preparation, reference box,
+slope, rise), one row per variant with the moved grains and resurfaced % of every seed, their
+mean +- std, and each variant's per-seed difference from the full run beside the full runs'
+bed-to-bed spread.
+    bench/validation/summarize.py [results.csv] [--law N]
+Only rows with status ok count. half_box rows (box/2, count/4) are grouped under the full box
+they stand in for. The verdict column applies the rule of docs/accuracy-vs-speed.md: a shortcut
+is "within the spread" when the mean of its per-seed differences in resurfaced % lies inside
+one standard deviation of the full runs across seeds and no seed differs by more than two; a
+comparison needs at least 2 common seeds, and seeds whose full run moved fewer than 10 grains
+are named (they compare little)."""
+import csv
+import math
+import sys
+from collections import OrderedDict
+
+args = [a for a in sys.argv[1:] if not a.startswith("--")]
+path = args[0] if args else "bench/validation/results.csv"
+law_filter = None
+if "--law" in sys.argv:
+    law_filter = sys.argv[sys.argv.index("--law") + 1]
+    args = [a for a in args if a != law_filter]
+    path = args[0] if args else "bench/validation/results.csv"
+
+drives = OrderedDict()
+with open(path) as f:
+    for r in csv.DictReader(f):
+        if r["status"] != "ok":
+            continue
+        law = r.get("law") or "1"
+        if law_filter and law != law_filter:
+            continue
+        box = float(r["box_m"]) * (2 if r["variant"] == "half_box" else 1)
+        key = (law, r["contact"], r["prep"], f"{box:g}", r["slope_deg"], r["rise_deg"])
+        # The last ok row of a (variant, seed) wins: a rerun supersedes.
+        drives.setdefault(key, OrderedDict()).setdefault(r["variant"], OrderedDict())[r["seed"]] = r
+
+
+def mean_sd(v):
+    if not v:
+        return float("nan"), float("nan")
+    m = sum(v) / len(v)
+    s = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1)) if len(v) > 1 else float("nan")
+    return m, s
+
+
+def fmt(m, s, digits=2):
+    if math.isnan(m):
+        return "-"
+    return f"{m:.{digits}f}" + ("" if math.isnan(s) else f" +- {s:.{digits}f}")
+
+
+order = ["full", "half_box", "tilt_reuse", "skip_fine", "short_prep", "active", "active_fine"]
+for (law, contact, prep, box, slope, rise), variants in drives.items():
+    print(f"\nlaw {law}, contact {contact}, {prep} bed, {box} x {box} m reference box, slope {slope} deg + {rise} deg rise\n")
+    print("| variant | seeds | moved per seed | resurfaced % per seed | resurfaced % mean +- sd | "
+          "difference from full (mean +- sd over seeds) | verdict | wall s (mean) |")
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+    full = variants.get("full", {})
+    full_pct = [float(r["resurfaced_pct"]) for r in full.values()]
+    _, full_sd = mean_sd(full_pct)
+    for v in sorted(variants, key=lambda x: order.index(x) if x in order else len(order)):
+        rows = variants[v]
+        seeds = list(rows)
+        pct = [float(rows[s]["resurfaced_pct"]) for s in seeds]
+        moved = " / ".join(rows[s]["moved"] for s in seeds)
+        per = " / ".join(f"{p:.2f}" for p in pct)
+        m, s = mean_sd(pct)
+        wall = sum(float(rows[s]["wall_s"]) for s in seeds) / len(seeds)
+        diff_txt, verdict = "-", "-"
+        if v != "full":
+            common = [x for x in seeds if x in full]
+            d = [float(rows[x]["resurfaced_pct"]) - float(full[x]["resurfaced_pct"]) for x in common]
+            if len(common) >= 2 and not math.isnan(full_sd):
+                dm, ds = mean_sd(d)
+                diff_txt = f"{fmt(dm, ds)} ({len(common)} seeds)"
+                inside = abs(dm) <= full_sd and all(abs(x) <= 2 * full_sd for x in d)
+                verdict = ("within" if inside else "outside") + f" the spread ({full_sd:.2f})"
+            elif common:
+                diff_txt = " / ".join(f"{x:+.2f}" for x in d) + f" ({len(common)} seed)"
+                verdict = "too few seeds"
+        else:
+            few = [x for x in seeds if int(rows[x]["moved"]) < 10]
+            if few:
+                verdict = "moved < 10 on seed " + ", ".join(few)
+        print(f"| {v} | {','.join(seeds)} | {moved} | {per} | {fmt(m, s)} | {diff_txt} | {verdict} | {wall:.0f} |")
