@@ -49,9 +49,9 @@ void BM_DemStep(benchmark::State& state) {
   state.counters["particle_steps_per_s"] = benchmark::Counter(
       static_cast<double>(s.size() * steps), benchmark::Counter::kIsIterationInvariantRate);
   state.counters["particles"] = static_cast<double>(s.size());
-  state.counters["contacts"] = static_cast<double>(s.contact_count());
-  state.counters["floor_contacts"] = static_cast<double>(s.floor_contact_count());
-  state.counters["verlet_pairs"] = static_cast<double>(s.pair_list_size());
+  state.counters["contacts"] = static_cast<double>(s.contacts().touching_count());
+  state.counters["floor_contacts"] = static_cast<double>(s.contacts().floor_count());
+  state.counters["verlet_pairs"] = static_cast<double>(s.contacts().pairs.size());
   state.counters["dt_s"] = s.dt();
 }
 BENCHMARK(BM_DemStep)->Arg(1)->Arg(2)->UseRealTime()->Unit(benchmark::kMillisecond);
@@ -75,7 +75,7 @@ void BM_DemStepActiveSet(benchmark::State& state) {
   for (auto _ : state) s.step(steps);
   state.counters["particle_steps_per_s"] = benchmark::Counter(
       static_cast<double>(s.size() * steps), benchmark::Counter::kIsIterationInvariantRate);
-  state.counters["asleep_fraction"] = static_cast<double>(s.asleep_count()) / static_cast<double>(s.size());
+  state.counters["asleep_fraction"] = static_cast<double>(s.active_set().asleep_count()) / static_cast<double>(s.size());
 }
 BENCHMARK(BM_DemStepActiveSet)->Arg(1)->UseRealTime()->Unit(benchmark::kMillisecond);
 

@@ -115,7 +115,7 @@ int main(int argc, char** argv) {
                 s.constants().alpha_t * std::sqrt(s.constants().k_t) /
                     (s.constants().alpha_n * std::sqrt(s.k_n())),
                 q.mu_s, s.k_n() * beta * beta, cn_typ * beta * beta, q.mu_r * beta, zmax + 1.0,
-                s.contact_count());
+                s.contacts().touching_count());
     return 0;
   }
   if ((cmd == "run" || cmd == "run-seed") && argc >= 5) {
@@ -138,7 +138,7 @@ int main(int argc, char** argv) {
     std::printf("tidesurf threads=%s order=%s contact=%s steps=%ld wall=%.4f s rate=%.4g particle-steps/s "
                 "contacts=%zu\n",
                 argv[4], sorted ? "sorted" : "as-is", cmd == "run-seed" ? "seed_table" : "constant", steps, sec,
-                static_cast<double>(s.size()) * steps / sec, s.contact_count());
+                static_cast<double>(s.size()) * steps / sec, s.contacts().touching_count());
     return 0;
   }
   if (cmd == "orders" && argc >= 5) {

@@ -185,13 +185,13 @@ int main(int argc, char** argv) {
     if (!trace) return s.advance_to(t);
     for (double next = (std::floor(s.time() / trace_every + 1e-9) + 1) * trace_every; ; next += trace_every) {
       s.advance_to(std::min(next, t));
-      const auto& y = s.active_tally();
-      const double gr = s.energy_growth(), sc = s.energy_scale();
+      const auto& y = s.active_set().tally;
+      const double gr = s.energy_growth(), sc = s.energy_account().scale();
       std::fprintf(trace, "%.2f,%.4f,%zu,%lld,%lld,%lld,%.4e,%.4e,%.6e,%.6e,%.6e,%.6e,%.4e,%.6e,%.5f\n", s.time(),
-                   rad_to_deg(tilt_at(s.time())), s.asleep_count(), static_cast<long long>(y.sleeps),
+                   rad_to_deg(tilt_at(s.time())), s.active_set().asleep_count(), static_cast<long long>(y.sleeps),
                    static_cast<long long>(y.touch_wakes), static_cast<long long>(y.drive_wakes),
                    y.slept_kinetic_energy, y.wake_kick_energy,
-                   s.kinetic_energy(), s.elastic_energy(), s.external_work(), s.external_work_total(), gr, sc, gr / sc);
+                   s.kinetic_energy(), s.elastic_energy(), s.energy_account().work, s.energy_account().work_total, gr, sc, gr / sc);
       std::fflush(trace);
       if (next >= t) break;
     }

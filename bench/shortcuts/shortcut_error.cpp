@@ -248,7 +248,7 @@ int main(int argc, char** argv) {
       dmax = std::max(dmax, d);
     }
     std::fprintf(stderr, "%s: encounter t = %.2f h: %ld moved, max displacement %.3g m, %.0f s skipped\n",
-                 case_name.c_str(), t / 3600.0, moved, dmax, s.skipped_time());
+                 case_name.c_str(), t / 3600.0, moved, dmax, s.quiescent_skip().skipped_time);
   };
   cb.log = [&](const std::string& s) { std::fprintf(stderr, "%s: %s\n", case_name.c_str(), s.c_str()); };
   PatchRun run = run_patch(P, drive(slope, rise), 0.0, t_end, work, cb);

@@ -35,8 +35,8 @@ int main(int argc, char** argv) {
   try {
     for (double t = every; t <= T + 1e-9; t += every) {
       s.advance_to(t);
-      const double gr = s.energy_growth(), sc = s.energy_scale();
-      std::printf("%.0f,%zu,%.4e,%.4e,%.4e,%.4e,%.4f\n", s.time(), s.asleep_count(), s.kinetic_energy(),
+      const double gr = s.energy_growth(), sc = s.energy_account().scale();
+      std::printf("%.0f,%zu,%.4e,%.4e,%.4e,%.4e,%.4f\n", s.time(), s.active_set().asleep_count(), s.kinetic_energy(),
                   s.elastic_energy(), gr, sc, gr / sc);
       std::fflush(stdout);
     }

@@ -45,7 +45,7 @@ DemSystem lattice() {
 TEST(DemEngineAlone, SavedAndLoadedRunContinuesBitIdentically) {
   const DemSystem straight = tidesurf::dem::testing::expect_resume_is_bit_identical(
       lattice, field, 3000, ::testing::TempDir() + "dem_engine_alone.bin");
-  EXPECT_GT(straight.floor_contact_count(), 0u);  // the grains landed: contacts were exercised
+  EXPECT_GT(straight.contacts().floor_count(), 0u);  // the grains landed: contacts were exercised
 }
 
 TEST(DemEngineAlone, SphereAtRestOnTheFloorSinksByItsWeightOverTheStiffness) {

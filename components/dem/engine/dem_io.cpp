@@ -140,7 +140,7 @@ void DemSystem::save(const std::string& path) const {
   w.put(c_.m_max); w.put(c_.m_min); w.put(c_.r_min); w.put(c_.r_max); w.put(c_.mu_ref);
   w.str(c_.rule);
   w.put(t_); w.put(nstep_); w.put(nrebuild_); w.put(max_overlap_);
-  w.put(energy0_); w.put(work_); w.put(work_abs_);
+  w.put(energy_.reference); w.put(energy_.work); w.put(energy_.work_abs);
   w.put(g_last_.x()); w.put(g_last_.y()); w.put(g_last_.z());
   for (const auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz,
                         &p_.fx, &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz, &p_.radius, &p_.mass,
@@ -148,15 +148,15 @@ void DemSystem::save(const std::string& path) const {
                         &zref_, &ux0_, &uy0_, &uz0_})
     w.vec(*v);
   w.vec(p_.ix); w.vec(p_.iy); w.vec(p_.lofted);
-  std::vector<PairRecord> rec(pairs_.size());
+  std::vector<PairRecord> rec(contacts_.pairs.size());
   for (std::size_t q = 0; q < rec.size(); ++q) {
-    const auto& pr = pairs_.pairs[q];
+    const auto& pr = contacts_.pairs.pairs[q];
     rec[q] = PairRecord{pr.i, pr.j, pr.sx, pr.sy};
   }
-  w.vec(rec); w.vec(pairs_.history); w.vec(pairs_.touching);
-  w.vec(floor_hist_); w.vec(floor_touch_);
-  w.vec(p_.frozen); w.put(skipped_time_);
-  w.vec(asleep_); w.vec(rest_checks_); w.put(slept_grain_steps_);
+  w.vec(rec); w.vec(contacts_.pairs.history); w.vec(contacts_.pairs.touching);
+  w.vec(contacts_.floor_history); w.vec(contacts_.floor_touch);
+  w.vec(p_.frozen); w.put(quiet_.skipped_time);
+  w.vec(active_.asleep); w.vec(active_.rest_checks); w.put(active_.slept_grain_steps);
 
   const std::string tmp = private_temp_path(path);  // beds live in caches shared by ranks
   {
@@ -226,7 +226,7 @@ DemSystem DemSystem::load(const std::string& path) {
   s.c_.rule = r.str();
   s.t_ = r.get<double>(); s.nstep_ = r.get<std::int64_t>(); s.nrebuild_ = r.get<std::int64_t>();
   s.max_overlap_ = r.get<double>();
-  s.energy0_ = r.get<double>(); s.work_ = r.get<double>(); s.work_abs_ = r.get<double>();
+  s.energy_.reference = r.get<double>(); s.energy_.work = r.get<double>(); s.energy_.work_abs = r.get<double>();
   const double gx = r.get<double>(), gy = r.get<double>(), gz = r.get<double>();
   s.g_last_ = Vec3(gx, gy, gz);
   r.vec(s.p_.x);
@@ -239,27 +239,27 @@ DemSystem DemSystem::load(const std::string& path) {
   r.vec(s.p_.ix, n); r.vec(s.p_.iy, n); r.vec(s.p_.lofted, n);
   std::vector<PairRecord> rec;
   r.vec(rec);
-  r.vec(s.pairs_.history, rec.size());
-  r.vec(s.pairs_.touching, rec.size());
-  r.vec(s.floor_hist_, n); r.vec(s.floor_touch_, n);
+  r.vec(s.contacts_.pairs.history, rec.size());
+  r.vec(s.contacts_.pairs.touching, rec.size());
+  r.vec(s.contacts_.floor_history, n); r.vec(s.contacts_.floor_touch, n);
   if (ver >= 3) {
     r.vec(s.p_.frozen, n);
-    s.skipped_time_ = r.get<double>();
+    s.quiet_.skipped_time = r.get<double>();
   } else {
     s.p_.frozen.assign(n, 0);
   }
   if (ver >= 5) {
-    r.vec(s.asleep_, n);
-    r.vec(s.rest_checks_, n);
-    s.slept_grain_steps_ = r.get<std::int64_t>();
+    r.vec(s.active_.asleep, n);
+    r.vec(s.active_.rest_checks, n);
+    s.active_.slept_grain_steps = r.get<std::int64_t>();
   } else {
-    s.asleep_.assign(n, 0);
-    s.rest_checks_.assign(n, 0);
+    s.active_.asleep.assign(n, 0);
+    s.active_.rest_checks.assign(n, 0);
   }
   if (r.pos != buf.size())
     throw DemFileError("DEM bed file " + path + ": " + std::to_string(buf.size() - r.pos) +
                        " unexpected trailing bytes");
-  s.pairs_.pairs.resize(rec.size());
+  s.contacts_.pairs.pairs.resize(rec.size());
   for (std::size_t k = 0; k < rec.size(); ++k) {
     const PairRecord& q = rec[k];
     if (q.i < 0 || q.j <= q.i || static_cast<std::size_t>(q.j) >= n)
@@ -267,9 +267,9 @@ DemSystem DemSystem::load(const std::string& path) {
                          std::to_string(q.j) + ") out of range for " + std::to_string(n) +
                          " particles");
     // As build_pair_list sets them, so the cached values are bitwise the same.
-    s.pairs_.pairs[k] = make_pair(s.p_, q.i, q.j, q.sx, q.sy, s.c_.mu_ref);
+    s.contacts_.pairs.pairs[k] = make_pair(s.p_, q.i, q.j, q.sx, q.sy, s.c_.mu_ref);
   }
-  s.pairs_.index(n);
+  s.contacts_.pairs.index(n);
   // Results are recomputed at the next force evaluation; only touching flags gate them.
   s.accel_ = [](double) { return Vec3::Zero(); };
   return s;

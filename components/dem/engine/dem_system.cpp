@@ -153,10 +153,10 @@ DemSystem::DemSystem(const DemParams& params, const std::vector<double>& radii,
   const double mmin = grain_density * 4.0 / 3.0 * constants::pi * rmin * rmin * rmin;
   const double mmax = grain_density * 4.0 / 3.0 * constants::pi * rmax * rmax * rmax;
   c_ = derive_constants(params_, rmin, rmax, mmin, mmax);
-  floor_hist_.assign(n, ContactHistory{{0, 0, 0}, {0, 0, 0}, 0});
-  floor_touch_.assign(n, 0);
-  asleep_.assign(n, 0);
-  rest_checks_.assign(n, 0);
+  contacts_.floor_history.assign(n, ContactHistory{{0, 0, 0}, {0, 0, 0}, 0});
+  contacts_.floor_touch.assign(n, 0);
+  active_.asleep.assign(n, 0);
+  active_.rest_checks.assign(n, 0);
   accel_ = [](double) { return Vec3::Zero(); };
   rebuild();
   mark_reference();
@@ -185,9 +185,7 @@ void DemSystem::initialize_forces() {
 }
 
 void DemSystem::restart_energy_account() {
-  energy0_ = kinetic_energy() + elastic_energy();
-  work_ = 0;
-  work_abs_ = 0;
+  energy_.restart(kinetic_energy() + elastic_energy());
 }
 
 void DemSystem::set_acceleration(AccelerationFn g) {
@@ -221,7 +219,7 @@ void DemSystem::set_contact(const ContactConstants& c) {
   params_.contact_law = c.mu_ref > 0 ? ContactLaw::seed_table : ContactLaw::constant_stiffness;
   // The grain sizes are this system's, whatever the caller derived them from.
   c_.m_min = old.m_min; c_.m_max = old.m_max; c_.r_min = old.r_min; c_.r_max = old.r_max;
-  for (auto& pr : pairs_.pairs) pr = make_pair(p_, pr.i, pr.j, pr.sx, pr.sy, c_.mu_ref);
+  for (auto& pr : contacts_.pairs.pairs) pr = make_pair(p_, pr.i, pr.j, pr.sx, pr.sy, c_.mu_ref);
   compute_forces(0.0);
   restart_energy_account();
 }
@@ -234,14 +232,14 @@ void DemSystem::reset_clock(double t0) {
 void DemSystem::set_velocity(std::size_t i, const Vec3& v) {
   p_.vx[i] = v.x(); p_.vy[i] = v.y(); p_.vz[i] = v.z();
   pvx_[i] = v.x(); pvy_[i] = v.y(); pvz_[i] = v.z();
-  if (!asleep_.empty()) asleep_[i] = 0, rest_checks_[i] = 0;  // a grain set moving is awake
+  active_.mark_awake(i);  // a grain set moving is awake
   restart_energy_account();
 }
 
 void DemSystem::set_spin(std::size_t i, const Vec3& w) {
   p_.wx[i] = w.x(); p_.wy[i] = w.y(); p_.wz[i] = w.z();
   pwx_[i] = w.x(); pwy_[i] = w.y(); pwz_[i] = w.z();
-  if (!asleep_.empty()) asleep_[i] = 0, rest_checks_[i] = 0;
+  active_.mark_awake(i);
   restart_energy_account();
 }
 
@@ -273,11 +271,11 @@ void DemSystem::rebuild() {
     else if (p_.y[k] >= Ly) { p_.y[k] -= Ly; ++p_.iy[k]; }
   }
   PairList fresh;
-  build_pair_list(p_, Lx, Ly, params_.skin, c_.mu_ref, threads(), pairs_, fresh);
-  pairs_ = std::move(fresh);
+  build_pair_list(p_, Lx, Ly, params_.skin, c_.mu_ref, threads(), contacts_.pairs, fresh);
+  contacts_.pairs = std::move(fresh);
   xref_ = p_.x; yref_ = p_.y; zref_ = p_.z;
   ++nrebuild_;
-  if (!sgx_.empty()) update_self_gravity(p_);  // p_ is at the rebuild positions now
+  if (gravity_.on()) gravity_.update(p_, Lx, Ly, threads());  // p_ is at the rebuild positions now
 }
 
 namespace {
@@ -345,10 +343,10 @@ void DemSystem::reorder(const std::vector<std::size_t>& perm) {
     ContactHistory h;
   };
   std::vector<Remapped> kept;
-  for (std::size_t q = 0; q < pairs_.size(); ++q) {
-    if (!pairs_.touching[q]) continue;
-    PairList::Pair pr = pairs_.pairs[q];
-    ContactHistory h = pairs_.history[q];
+  for (std::size_t q = 0; q < contacts_.pairs.size(); ++q) {
+    if (!contacts_.pairs.touching[q]) continue;
+    PairList::Pair pr = contacts_.pairs.pairs[q];
+    ContactHistory h = contacts_.pairs.history[q];
     pr.i = static_cast<std::int32_t>(inv[static_cast<std::size_t>(pr.i)]);
     pr.j = static_cast<std::int32_t>(inv[static_cast<std::size_t>(pr.j)]);
     if (pr.i > pr.j) {
@@ -376,33 +374,33 @@ void DemSystem::reorder(const std::vector<std::size_t>& perm) {
   for (auto* v : {&p_.x, &p_.y, &p_.z, &p_.vx, &p_.vy, &p_.vz, &p_.wx, &p_.wy, &p_.wz, &p_.fx,
                   &p_.fy, &p_.fz, &p_.tx, &p_.ty, &p_.tz, &p_.radius, &p_.mass, &p_.inertia,
                   &pvx_, &pvy_, &pvz_, &pwx_, &pwy_, &pwz_, &xref_, &yref_, &zref_, &ux0_,
-                  &uy0_, &uz0_, &sgx_, &sgy_, &sgz_})
+                  &uy0_, &uz0_, &gravity_.x, &gravity_.y, &gravity_.z})
     permute(*v, perm);
   permute(p_.ix, perm);
   permute(p_.iy, perm);
   permute(p_.lofted, perm);
   permute(p_.frozen, perm);
-  permute(asleep_, perm);
-  permute(rest_checks_, perm);
-  permute(floor_hist_, perm);
-  permute(floor_touch_, perm);
-  pairs_ = std::move(remapped);
+  permute(active_.asleep, perm);
+  permute(active_.rest_checks, perm);
+  permute(contacts_.floor_history, perm);
+  permute(contacts_.floor_touch, perm);
+  contacts_.pairs = std::move(remapped);
   rebuild();  // the full neighbour list, carrying the remapped histories over
 }
 
 void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
   const KernelConstants kc = kernel_constants(params_, c_, spring_dt);
-  const long np = static_cast<long>(pairs_.size());
+  const long np = static_cast<long>(contacts_.pairs.size());
   const long nb = block_count(size());
   const long n = static_cast<long>(size());
   const double* x = p_.x.data(); const double* y = p_.y.data(); const double* z = p_.z.data();
   const double* R = p_.radius.data(); const double* m = p_.mass.data();
   const double* vx = pvx_.data(); const double* vy = pvy_.data(); const double* vz = pvz_.data();
   const double* wx = pwx_.data(); const double* wy = pwy_.data(); const double* wz = pwz_.data();
-  const PairList::Pair* pr = pairs_.pairs.data();
-  ContactHistory* hist = pairs_.history.data();
-  std::uint8_t* touch = pairs_.touching.data();
-  PairList::Result* res = pairs_.result.data();
+  const PairList::Pair* pr = contacts_.pairs.pairs.data();
+  ContactHistory* hist = contacts_.pairs.history.data();
+  std::uint8_t* touch = contacts_.pairs.touching.data();
+  PairList::Result* res = contacts_.pairs.result.data();
   const bool has_floor = params_.floor;
   const double mu_ref = c_.mu_ref;
   // The edge correction needs the true step; spring_dt = 0 marks a state-only evaluation.
@@ -411,18 +409,18 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
   const double hdt = 0.5 * spring_dt;
   const double kgx = kick ? kick_g->x() : 0.0, kgy = kick ? kick_g->y() : 0.0,
                kgz = kick ? kick_g->z() : 0.0;
-  const bool sg = !sgx_.empty();
-  const double* sgx = sg ? sgx_.data() : nullptr;
-  const double* sgy = sg ? sgy_.data() : nullptr;
-  const double* sgz = sg ? sgz_.data() : nullptr;
+  const bool sg = gravity_.on();
+  const double* sgx = sg ? gravity_.x.data() : nullptr;
+  const double* sgy = sg ? gravity_.y.data() : nullptr;
+  const double* sgz = sg ? gravity_.z.data() : nullptr;
   const int nthreads = threads();
   overlapping_.resize(static_cast<std::size_t>(np));
   std::int32_t* active = overlapping_.data();
   std::vector<double> maxov_of(static_cast<std::size_t>(nthreads), 0.0);
   row_sum_.resize(6 * static_cast<std::size_t>(n));
   double* row_sum = row_sum_.data();
-  const std::size_t* row_start = pairs_.row_start.data();
-  const std::uint8_t* asleep = asleep_.data();
+  const std::size_t* row_start = contacts_.pairs.row_start.data();
+  const std::uint8_t* asleep = active_.asleep.data();
   const bool sleeping = active_.enabled();
 #pragma omp parallel num_threads(nthreads)
   {
@@ -549,8 +547,8 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
         }
         double F[3] = {row_sum[6 * k], row_sum[6 * k + 1], row_sum[6 * k + 2]};
         double T[3] = {row_sum[6 * k + 3], row_sum[6 * k + 4], row_sum[6 * k + 5]};
-        for (std::size_t c = pairs_.col_start[k]; c < pairs_.col_start[k + 1]; ++c) {
-          const std::size_t q = pairs_.col_pairs[c];
+        for (std::size_t c = contacts_.pairs.col_start[k]; c < contacts_.pairs.col_start[k + 1]; ++c) {
+          const std::size_t q = contacts_.pairs.col_pairs[c];
           for (int a = 0; a < 3; ++a) {
             F[a] -= res[q].f[a];
             T[a] += res[q].tj[a];
@@ -565,17 +563,17 @@ void DemSystem::compute_forces(double spring_dt, const Vec3* kick_g) {
           double Ff[3], M[3];
           const PairScale fs = pair_scale(m[k], mu_ref);
           contact_kernel(kc, nrm, ov, vrel, wrel, fs.stiffness, fs.damping, R[k], edges,
-                         floor_touch_[k] != 0, floor_hist_[k], Ff, M);
+                         contacts_.floor_touch[k] != 0, contacts_.floor_history[k], Ff, M);
           for (int a = 0; a < 3; ++a) {
             F[a] += Ff[a];
             T[a] += M[a];
           }
           cross_add(nrm, Ff, R[k], T);
-          floor_touch_[k] = 1;
+          contacts_.floor_touch[k] = 1;
           maxov = std::max(maxov, ov / R[k]);
-        } else if (floor_touch_[k]) {
-          floor_hist_[k] = ContactHistory{{0, 0, 0}, {0, 0, 0}, 0};
-          floor_touch_[k] = 0;
+        } else if (contacts_.floor_touch[k]) {
+          contacts_.floor_history[k] = ContactHistory{{0, 0, 0}, {0, 0, 0}, 0};
+          contacts_.floor_touch[k] = 0;
         }
         p_.fx[k] = F[0];
         p_.fy[k] = F[1];
@@ -606,7 +604,7 @@ void DemSystem::refresh_force(std::size_t k) {
   // One pair as compute_forces evaluates it (n from i to j, the velocities predicted for the
   // step's end), its force and couple added to k's sums with k's sign and lever.
   auto add_pair = [&](std::size_t q) {
-    const PairList::Pair& pr = pairs_.pairs[q];
+    const PairList::Pair& pr = contacts_.pairs.pairs[q];
     const std::size_t i = static_cast<std::size_t>(pr.i), j = static_cast<std::size_t>(pr.j);
     const double d[3] = {p.x[j] + pr.sx - p.x[i], p.y[j] + pr.sy - p.y[i], p.z[j] - p.z[i]};
     const double sumR = p.radius[i] + p.radius[j];
@@ -619,9 +617,9 @@ void DemSystem::refresh_force(std::size_t k) {
                             pvy_[i] - pvy_[j] + sw[2] * n[0] - sw[0] * n[2],
                             pvz_[i] - pvz_[j] + sw[0] * n[1] - sw[1] * n[0]};
     const double wrel[3] = {pwx_[i] - pwx_[j], pwy_[i] - pwy_[j], pwz_[i] - pwz_[j]};
-    ContactHistory h = pairs_.history[q];
+    ContactHistory h = contacts_.pairs.history[q];
     double Fc[3], M[3];
-    contact_kernel(kc, n, sumR - dist, vrel, wrel, pr.ks, pr.damp, pr.rr, false, pairs_.touching[q] != 0, h, Fc, M);
+    contact_kernel(kc, n, sumR - dist, vrel, wrel, pr.ks, pr.damp, pr.rr, false, contacts_.pairs.touching[q] != 0, h, Fc, M);
     const double sign = (i == k) ? 1.0 : -1.0, lever = p.radius[k];
     for (int a = 0; a < 3; ++a) {
       F[a] += sign * Fc[a];
@@ -629,17 +627,17 @@ void DemSystem::refresh_force(std::size_t k) {
     }
     cross_add(n, Fc, lever, T);  // (R_i n) x F on i, (-R_j n) x (-F) on j: the same sign
   };
-  for (std::size_t q = pairs_.row_start[k]; q < pairs_.row_start[k + 1]; ++q) add_pair(q);
-  for (std::size_t c = pairs_.col_start[k]; c < pairs_.col_start[k + 1]; ++c) add_pair(pairs_.col_pairs[c]);
+  for (std::size_t q = contacts_.pairs.row_start[k]; q < contacts_.pairs.row_start[k + 1]; ++q) add_pair(q);
+  for (std::size_t c = contacts_.pairs.col_start[k]; c < contacts_.pairs.col_start[k + 1]; ++c) add_pair(contacts_.pairs.col_pairs[c]);
   if (params_.floor && p.z[k] < p.radius[k]) {
     const double n[3] = {0, 0, -1};
     const double R = p.radius[k];
     const double vrel[3] = {pvx_[k] - R * pwy_[k], pvy_[k] + R * pwx_[k], pvz_[k]};
     const double wrel[3] = {pwx_[k], pwy_[k], pwz_[k]};
-    ContactHistory h = floor_hist_[k];
+    ContactHistory h = contacts_.floor_history[k];
     double Fc[3], M[3];
     const PairScale fs = pair_scale(p.mass[k], c_.mu_ref);
-    contact_kernel(kc, n, R - p.z[k], vrel, wrel, fs.stiffness, fs.damping, R, false, floor_touch_[k] != 0, h, Fc, M);
+    contact_kernel(kc, n, R - p.z[k], vrel, wrel, fs.stiffness, fs.damping, R, false, contacts_.floor_touch[k] != 0, h, Fc, M);
     for (int a = 0; a < 3; ++a) {
       F[a] += Fc[a];
       T[a] += M[a];
@@ -720,20 +718,20 @@ void DemSystem::step_once() {
   const double ceiling = params_.ceiling;
   std::vector<double>& mom = scratch_;
   mom.assign(4 * static_cast<std::size_t>(nb), 0.0);
-  const bool sg = !sgx_.empty();
+  const bool sg = gravity_.on();
   double maxd2 = 0;
   long newly_lofted = 0;
   Particles& p = p_;
   const double g0x = g_last_.x(), g0y = g_last_.y(), g0z = g_last_.z();
   // Sleepers are held fixed only while the active set is on (a loaded file keeps its flags).
   const bool sleeping = active_.enabled();
-  const std::uint8_t* zz = asleep_.data();
+  const std::uint8_t* zz = active_.asleep.data();
   const KickDrift kd{p.x.data(), p.y.data(), p.z.data(), p.vx.data(), p.vy.data(), p.vz.data(),
                      p.wx.data(), p.wy.data(), p.wz.data(), pvx_.data(), pvy_.data(),
                      pvz_.data(), pwx_.data(), pwy_.data(), pwz_.data(), p.fx.data(),
                      p.fy.data(), p.fz.data(), p.tx.data(), p.ty.data(), p.tz.data(),
-                     p.mass.data(), p.inertia.data(), sg ? sgx_.data() : nullptr,
-                     sg ? sgy_.data() : nullptr, sg ? sgz_.data() : nullptr};
+                     p.mass.data(), p.inertia.data(), sg ? gravity_.x.data() : nullptr,
+                     sg ? gravity_.y.data() : nullptr, sg ? gravity_.z.data() : nullptr};
 #pragma omp parallel for schedule(static) num_threads(threads()) reduction(max : maxd2) \
     reduction(+ : newly_lofted)
   for (long b = 0; b < nb; ++b) {
@@ -753,7 +751,7 @@ void DemSystem::step_once() {
     for (long k = k0; k < kend; ++k) {
       if (p.lofted[k] || p.frozen[k] || (sleeping && zz[k])) continue;
       P[0] += p.mass[k] * p.vx[k]; P[1] += p.mass[k] * p.vy[k]; P[2] += p.mass[k] * p.vz[k];
-      if (sg) Wsg += p.mass[k] * (p.vx[k] * sgx_[k] + p.vy[k] * sgy_[k] + p.vz[k] * sgz_[k]);
+      if (sg) Wsg += p.mass[k] * (p.vx[k] * gravity_.x[k] + p.vy[k] * gravity_.y[k] + p.vz[k] * gravity_.z[k]);
       const double ddx = p.x[k] - xref_[k], ddy = p.y[k] - yref_[k], ddz = p.z[k] - zref_[k];
       maxd2 = std::max(maxd2, ddx * ddx + ddy * ddy + ddz * ddz);
       if (p.z[k] > ceiling) {
@@ -786,14 +784,12 @@ void DemSystem::step_once() {
     Wsg += mom[4 * b + 3];
   }
   const double dW = 0.5 * (g + g_last_).dot(P) * dt + Wsg * dt;
-  work_ += dW;
-  work_total_ += dW;
-  work_abs_ += std::fabs(dW);
+  energy_.add_work(dW);
   g_last_ = g;
   if (max_overlap_ > params_.overlap_stop_fraction) overlap_failure();
   if (active_.enabled()) {
     wake_touched_sleepers();
-    if (nstep_ % active_.check_interval == 0) update_active_set();
+    if (nstep_ % active_.options.check_interval == 0) update_active_set();
   }
   if (nstep_ % params_.energy_check_interval == 0) check_energy();
   if (threads_ == 0 && size() >= 2048) tuner_.step_done();
@@ -806,9 +802,9 @@ void DemSystem::overlap_failure() const {
   const double lim = params_.overlap_stop_fraction;
   std::string who = "?";
   double worst = 0;
-  for (std::size_t q = 0; q < pairs_.size(); ++q) {
-    const auto& pr = pairs_.pairs[q];
-    if (!pairs_.touching[q]) continue;
+  for (std::size_t q = 0; q < contacts_.pairs.size(); ++q) {
+    const auto& pr = contacts_.pairs.pairs[q];
+    if (!contacts_.pairs.touching[q]) continue;
     const double dx = p_.x[pr.j] + pr.sx - p_.x[pr.i], dy = p_.y[pr.j] + pr.sy - p_.y[pr.i],
                  dz = p_.z[pr.j] - p_.z[pr.i];
     const double ov = p_.radius[pr.i] + p_.radius[pr.j] - std::sqrt(dx * dx + dy * dy + dz * dz);
@@ -819,7 +815,7 @@ void DemSystem::overlap_failure() const {
     }
   }
   for (std::size_t k = 0; k < size(); ++k) {
-    if (!floor_touch_[k]) continue;
+    if (!contacts_.floor_touch[k]) continue;
     const double r = (p_.radius[k] - p_.z[k]) / p_.radius[k];
     if (r > worst) {
       worst = r;
@@ -840,22 +836,22 @@ void DemSystem::check_energy() {
   // energy (about 1% at N = 30). Growth beyond `energy_growth_tolerance` of the energy scale
   // (E0 plus all work exchanged with the field) is an instability.
   const double e = kinetic_energy() + elastic_energy();
-  const double scale = energy0_ + work_abs_;
-  const double growth = e - energy0_ - work_;
+  const double scale = energy_.scale();
+  const double growth = energy_.growth(e);
   if (!std::isfinite(e) || growth > params_.energy_growth_tolerance * scale + 1e-300) {
     std::ostringstream m;
     m.precision(4);
     m << "DEM energy growth detected at t = " << t_ << " s (step " << nstep_
-      << "): mechanical energy " << e << " J exceeds initial " << energy0_
-      << " J plus external work " << work_ << " J by " << growth << " J (tolerance "
+      << "): mechanical energy " << e << " J exceeds initial " << energy_.reference
+      << " J plus external work " << energy_.work << " J by " << growth << " J (tolerance "
       << params_.energy_growth_tolerance << " of " << scale
       << " J). The integration is unstable: use a smaller dt (steps_per_collision >= 30) "
       << "or a larger k_n (expected_speed). Now k_n = " << c_.k_n << " N/m, dt = " << c_.dt
       << " s.";
     if (active_.enabled())
-      m << " Active set on: " << tally_.sleeps << " sleeps (their kinetic energy, "
-        << tally_.slept_kinetic_energy << " J, booked as work), " << tally_.touch_wakes << " wakes by touch, " << tally_.drive_wakes
-        << " by the drive, whose half kicks gave " << tally_.wake_kick_energy << " J.";
+      m << " Active set on: " << active_.tally.sleeps << " sleeps (their kinetic energy, "
+        << active_.tally.slept_kinetic_energy << " J, booked as work), " << active_.tally.touch_wakes << " wakes by touch, " << active_.tally.drive_wakes
+        << " by the drive, whose half kicks gave " << active_.tally.wake_kick_energy << " J.";
     throw DemStabilityError(m.str());
   }
 }
@@ -884,50 +880,26 @@ double DemSystem::elastic_energy() const {
            0.5 * 2.0 * kt * bR2 * h.q * h.q;
   };
   double e = 0;
-  for (std::size_t q = 0; q < pairs_.size(); ++q) {
-    if (!pairs_.touching[q]) continue;
-    const auto& pr = pairs_.pairs[q];
+  for (std::size_t q = 0; q < contacts_.pairs.size(); ++q) {
+    if (!contacts_.pairs.touching[q]) continue;
+    const auto& pr = contacts_.pairs.pairs[q];
     const double Ri = p_.radius[pr.i], Rj = p_.radius[pr.j];
     const double dx = p_.x[pr.j] + pr.sx - p_.x[pr.i], dy = p_.y[pr.j] + pr.sy - p_.y[pr.i],
                  dz = p_.z[pr.j] - p_.z[pr.i];
     const double ov = std::max(0.0, Ri + Rj - std::sqrt(dx * dx + dy * dy + dz * dz));
     kn = c_.k_n * pr.ks;
     kt = c_.k_t * pr.ks;
-    e += 0.5 * kn * ov * ov + springs(pairs_.history[q], Ri * Rj / (Ri + Rj));
+    e += 0.5 * kn * ov * ov + springs(contacts_.pairs.history[q], Ri * Rj / (Ri + Rj));
   }
   for (std::size_t k = 0; k < size(); ++k) {
-    if (!floor_touch_[k]) continue;
+    if (!contacts_.floor_touch[k]) continue;
     const double ov = std::max(0.0, p_.radius[k] - p_.z[k]);
     const double ks = pair_scale(p_.mass[k], c_.mu_ref).stiffness;
     kn = c_.k_n * ks;
     kt = c_.k_t * ks;
-    e += 0.5 * kn * ov * ov + springs(floor_hist_[k], p_.radius[k]);
+    e += 0.5 * kn * ov * ov + springs(contacts_.floor_history[k], p_.radius[k]);
   }
   return e;
-}
-
-std::size_t DemSystem::contact_count() const {
-  std::size_t c = 0;
-  for (auto t : pairs_.touching) c += t;
-  return c;
-}
-
-std::size_t DemSystem::floor_contact_count() const {
-  std::size_t c = 0;
-  for (auto t : floor_touch_) c += t;
-  return c;
-}
-
-std::size_t DemSystem::lofted_count() const {
-  std::size_t c = 0;
-  for (auto t : p_.lofted) c += t;
-  return c;
-}
-
-const ContactHistory* DemSystem::contact_history(std::size_t i, std::size_t j) const {
-  const long q = pairs_.find(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j));
-  if (q < 0 || !pairs_.touching[static_cast<std::size_t>(q)]) return nullptr;
-  return &pairs_.history[static_cast<std::size_t>(q)];
 }
 
 }  // namespace tidesurf::dem

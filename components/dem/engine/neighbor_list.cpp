@@ -187,4 +187,22 @@ void build_pair_list(const Particles& p, double Lx, double Ly, double skin, doub
   }
 }
 
+std::size_t Contacts::touching_count() const {
+  std::size_t c = 0;
+  for (auto t : pairs.touching) c += t;
+  return c;
+}
+
+std::size_t Contacts::floor_count() const {
+  std::size_t c = 0;
+  for (auto t : floor_touch) c += t;
+  return c;
+}
+
+const ContactHistory* Contacts::history(std::size_t i, std::size_t j) const {
+  const long q = pairs.find(static_cast<std::int32_t>(i), static_cast<std::int32_t>(j));
+  if (q < 0 || !pairs.touching[static_cast<std::size_t>(q)]) return nullptr;
+  return &pairs.history[static_cast<std::size_t>(q)];
+}
+
 }  // namespace tidesurf::dem

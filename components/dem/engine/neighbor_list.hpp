@@ -46,6 +46,19 @@ struct PairList {
   long find(std::int32_t i, std::int32_t j) const;
 };
 
+/// Every contact of the bed: the pair list, whose touching pairs are the grain contacts, and
+/// the floor's contact with each grain, with their spring histories (in checkpoints).
+struct Contacts {
+  PairList pairs;
+  std::vector<ContactHistory> floor_history;  ///< per grain, zero while off the floor
+  std::vector<std::uint8_t> floor_touch;      ///< per grain, 1 when it touched the floor at the last evaluation
+
+  std::size_t touching_count() const;  ///< touching particle pairs
+  std::size_t floor_count() const;     ///< particles touching the floor
+  /// Contact history of touching pair (i, j), or nullptr when they do not touch.
+  const ContactHistory* history(std::size_t i, std::size_t j) const;
+};
+
 /// Builds the pair list of all non-lofted particles closer than R_i + R_j + skin (except pairs
 /// of two frozen particles), with
 /// positions already wrapped into [0, Lx) x [0, Ly). Histories (and touching flags) of pairs

@@ -26,6 +26,8 @@ struct Particles {
   std::vector<std::uint8_t> frozen;
 
   std::size_t size() const { return x.size(); }
+  std::size_t lofted_count() const { return count(lofted); }
+  std::size_t frozen_count() const { return count(frozen); }
 
   void resize(std::size_t n) {
     for (auto* v : {&x, &y, &z, &vx, &vy, &vz, &wx, &wy, &wz, &fx, &fy, &fz, &tx, &ty, &tz,
@@ -35,6 +37,13 @@ struct Particles {
     iy.assign(n, 0);
     lofted.assign(n, 0);
     frozen.assign(n, 0);
+  }
+
+ private:
+  static std::size_t count(const std::vector<std::uint8_t>& flags) {
+    std::size_t c = 0;
+    for (auto f : flags) c += f;
+    return c;
   }
 };
 

@@ -46,6 +46,7 @@
 #include <vector>
 
 #include "components/dem/engine/particles.hpp"
+#include "framework/math.hpp"
 
 namespace tidesurf::dem {
 
@@ -83,5 +84,26 @@ struct SelfGravityOptions {
 void self_gravity_acceleration(const Particles& p, double Lx, double Ly,
                                const SelfGravityOptions& options, std::vector<double>& ax,
                                std::vector<double>& ay, std::vector<double>& az, int threads);
+
+/// The field as a DemSystem holds it (DemSystem::set_self_gravity): the options and the extra
+/// acceleration per grain, computed from the positions of the last neighbour-list rebuild (the
+/// field changes only as grains rearrange). Not in files: a loaded system has none until set.
+struct SelfGravityField {
+  SelfGravityOptions options;   ///< mode none (the default): no field
+  std::vector<double> x, y, z;  ///< m/s^2 per grain, patch frame; empty without a field
+
+  bool on() const { return !x.empty(); }
+  /// The extra acceleration of grain i (m/s^2), zero without a field.
+  Vec3 acceleration(std::size_t i) const { return on() ? Vec3(x[i], y[i], z[i]) : Vec3::Zero(); }
+  /// Recomputes the field of `options` for the positions in `at` (box Lx x Ly).
+  void update(const Particles& at, double Lx, double Ly, int threads) {
+    self_gravity_acceleration(at, Lx, Ly, options, x, y, z, threads);
+  }
+  void clear() {
+    x.clear();
+    y.clear();
+    z.clear();
+  }
+};
 
 }  // namespace tidesurf::dem

@@ -181,8 +181,8 @@ BedReport measure_bed(const DemSystem& s) {
   r.porosity = 1.0 - phi;
   r.bulk_density = r.grain_density * phi;
   r.depth = h;
-  r.contacts = s.contact_count();
-  r.floor_contacts = s.floor_contact_count();
+  r.contacts = s.contacts().touching_count();
+  r.floor_contacts = s.contacts().floor_count();
   r.coordination = 2.0 * static_cast<double>(r.contacts) / static_cast<double>(p.size());
   r.kinetic_energy = s.kinetic_energy();
   return r;

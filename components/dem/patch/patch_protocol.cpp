@@ -512,15 +512,15 @@ PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& en
   }
   run_encounter(st, sys, encounter, t0, t1, files, run);
 
-  run.lofted = sys.lofted_count();
+  run.lofted = sys.particles().lofted_count();
   run.steps = sys.steps_taken();
   run.steps_this_run = sys.steps_taken() - steps_found;
   run.dt = sys.dt();
   run.k_n = sys.k_n();
-  run.skipped_time = sys.skipped_time();
-  run.slept_grain_steps = sys.slept_grain_steps();
+  run.skipped_time = sys.quiescent_skip().skipped_time;
+  run.slept_grain_steps = sys.active_set().slept_grain_steps;
   run.simulated_time = st.total;
-  run.frozen = sys.frozen_count();
+  run.frozen = sys.particles().frozen_count();
   return run;
 }
 

@@ -31,10 +31,10 @@ inline void expect_identical(const DemSystem& a, const DemSystem& b) {
   EXPECT_TRUE(same_bits(p.wx, q.wx) && same_bits(p.wy, q.wy) && same_bits(p.wz, q.wz));
   EXPECT_TRUE(same_bits(p.fx, q.fx) && same_bits(p.tz, q.tz));
   EXPECT_TRUE(same_bits(p.ix, q.ix) && same_bits(p.iy, q.iy));
-  EXPECT_EQ(a.contact_count(), b.contact_count());
+  EXPECT_EQ(a.contacts().touching_count(), b.contacts().touching_count());
   for (std::size_t i = 0; i < a.size(); ++i) {
-    const ContactHistory& h = a.floor_history(i);
-    const ContactHistory& g = b.floor_history(i);
+    const ContactHistory& h = a.contacts().floor_history[i];
+    const ContactHistory& g = b.contacts().floor_history[i];
     ASSERT_EQ(std::memcmp(&h, &g, sizeof h), 0) << "floor history of particle " << i;
   }
 }

@@ -45,7 +45,7 @@ inline void run_through_contact(DemSystem& s, std::size_t a, std::size_t b, long
   bool touched = false;
   for (long k = 0; k < max_steps; ++k) {
     s.step();
-    const bool now = s.contact_history(a, b) != nullptr;
+    const bool now = s.contacts().history(a, b) != nullptr;
     if (now) touched = true;
     if (touched && !now) return;
   }

@@ -141,7 +141,7 @@ TEST(DemBed, SmallBedSettles) {
   double M = 0;
   for (std::size_t i = 0; i < s.size(); ++i) M += s.mass(i);
   EXPECT_LT(rep.kinetic_energy, 1e-5 * M * 1e-4 * spec.r_min);
-  EXPECT_EQ(s.lofted_count(), 0u);
+  EXPECT_EQ(s.particles().lofted_count(), 0u);
 }
 
 // Well below the friction angle (35 deg in the seed paper; docs/dem.md for this engine's

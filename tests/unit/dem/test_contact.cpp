@@ -92,8 +92,8 @@ TEST(DemContact, SphereDroppedOnFloorReboundsWithEpsN) {
     bool touched = false;
     for (int k = 0; k < 100000; ++k) {
       s.step();
-      if (s.floor_contact_count()) touched = true;
-      if (touched && !s.floor_contact_count()) break;
+      if (s.contacts().floor_count()) touched = true;
+      if (touched && !s.contacts().floor_count()) break;
     }
     EXPECT_NEAR(s.velocity(0).z() / 0.1, eps, 0.01 * eps) << "eps_n = " << eps;
   }
@@ -272,8 +272,8 @@ TEST(DemContact, SeedTableGrainOnTheFloorReboundsWithEpsN) {
     bool touched = false;
     for (int k = 0; k < 100000; ++k) {
       s.step();
-      if (s.floor_contact_count()) touched = true;
-      if (touched && !s.floor_contact_count()) break;
+      if (s.contacts().floor_count()) touched = true;
+      if (touched && !s.contacts().floor_count()) break;
     }
     EXPECT_NEAR(s.velocity(0).z() / 0.005, 0.55, 0.01 * 0.55) << "R = " << R;
   }
@@ -307,7 +307,7 @@ TEST(DemContact, FrictionalCollisionsNeverGainEnergy) {
       for (long k = 0; k < 20000; ++k) {
         s.step();  // the engine's energy check would throw at +10 %
         worst = std::max(worst, (s.kinetic_energy() + s.elastic_energy() - e0) / e0);
-        const bool now = s.contact_history(0, 1) != nullptr;
+        const bool now = s.contacts().history(0, 1) != nullptr;
         touched |= now;
         if (touched && !now) break;
       }

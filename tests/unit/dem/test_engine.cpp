@@ -47,7 +47,7 @@ TEST(DemEngine, ResultsDoNotDependOnThreadCount) {
   const auto rebuilds0 = one.rebuild_count();
   one.step(1500);
   two.step(1500);
-  ASSERT_GT(one.contact_count(), 60u);  // the test exercised contacts
+  ASSERT_GT(one.contacts().touching_count(), 60u);  // the test exercised contacts
   ASSERT_GT(one.rebuild_count() - rebuilds0, 3);
   expect_identical(one, two);
 }
@@ -78,7 +78,7 @@ TEST(DemEngine, SeedTableCheckpointResumeIsBitIdentical) {
   EXPECT_EQ(resumed.params().contact_law, ContactLaw::seed_table);
   resumed.set_acceleration(column_field);
   resumed.step(T);
-  ASSERT_GT(straight.contact_count(), 40u);  // the test exercised contacts
+  ASSERT_GT(straight.contacts().touching_count(), 40u);  // the test exercised contacts
   expect_identical(straight, resumed);
   std::remove(path.c_str());
 }
@@ -86,7 +86,7 @@ TEST(DemEngine, SeedTableCheckpointResumeIsBitIdentical) {
 TEST(DemEngine, CheckpointResumeIsBitIdentical) {
   const DemSystem straight = tidesurf::dem::testing::expect_resume_is_bit_identical(
       [] { return falling_column(); }, column_field, 8000, ::testing::TempDir() + "dem_resume.bin");
-  EXPECT_GT(straight.contact_count(), 60u);  // the test exercised contacts
+  EXPECT_GT(straight.contacts().touching_count(), 60u);  // the test exercised contacts
 }
 
 /// Mean index distance |i - j| over the touching pairs (how far apart partners are in memory).
@@ -95,7 +95,7 @@ double mean_partner_distance(const DemSystem& s) {
   long count = 0;
   for (std::size_t i = 0; i < s.size(); ++i)
     for (std::size_t j = i + 1; j < s.size(); ++j)
-      if (s.contact_history(i, j)) {
+      if (s.contacts().history(i, j)) {
         sum += static_cast<double>(j - i);
         ++count;
       }
@@ -126,15 +126,15 @@ TEST(DemEngine, SortingInSpaceKeepsTheStateAndBringsPartnersTogether) {
     ASSERT_EQ(sorted.velocity(k), before.velocity(o));
     ASSERT_EQ(sorted.spin(k), before.spin(o));
     ASSERT_EQ(sorted.radius(k), before.radius(o));
-    ASSERT_EQ(std::memcmp(&sorted.floor_history(k), &before.floor_history(o), sizeof(ContactHistory)), 0);
+    ASSERT_EQ(std::memcmp(&sorted.contacts().floor_history[k], &before.contacts().floor_history[o], sizeof(ContactHistory)), 0);
   }
-  ASSERT_EQ(sorted.contact_count(), before.contact_count());
-  ASSERT_GT(before.contact_count(), 60u);
+  ASSERT_EQ(sorted.contacts().touching_count(), before.contacts().touching_count());
+  ASSERT_GT(before.contacts().touching_count(), 60u);
   for (std::size_t i = 0; i < before.size(); ++i)
     for (std::size_t j = i + 1; j < before.size(); ++j) {
-      const ContactHistory* h = before.contact_history(i, j);
+      const ContactHistory* h = before.contacts().history(i, j);
       if (!h) continue;
-      const ContactHistory* g = sorted.contact_history(inv[i], inv[j]);
+      const ContactHistory* g = sorted.contacts().history(inv[i], inv[j]);
       ASSERT_NE(g, nullptr) << "pair " << i << ", " << j << " lost its contact";
       const double sign = inv[i] < inv[j] ? 1.0 : -1.0;
       for (int a = 0; a < 3; ++a) {
@@ -219,7 +219,7 @@ TEST(DemEngine, PeriodicBoundaryKeepsContacts) {
     for (int k = 0; k < 200000; ++k) {
       const auto ix0 = s.particles().ix[0] + s.particles().ix[1];
       s.step();
-      const ContactHistory* h = s.contact_history(0, 1);
+      const ContactHistory* h = s.contacts().history(0, 1);
       if (h) {
         touched = true;
         if (s.particles().ix[0] + s.particles().ix[1] != ix0) wrapped = true;
@@ -300,7 +300,7 @@ TEST(DemEngine, LoftedParticlesAreCounted) {
   DemSystem s(p, {0.1, 0.1}, {Vec3(1, 1, 0.1), Vec3(2, 2, 0.1)}, 3000.0);
   s.set_velocity(0, Vec3(0, 0, 1.0));
   s.advance_to(3.0);
-  EXPECT_EQ(s.lofted_count(), 1u);
+  EXPECT_EQ(s.particles().lofted_count(), 1u);
   EXPECT_TRUE(s.particles().lofted[0]);
   EXPECT_GT(s.position(0).z(), 2.0);
   EXPECT_EQ(s.velocity(0).norm(), 0.0);  // frozen, not lost

@@ -27,14 +27,14 @@ TEST(DemSelfGravity, LoneGrainFallsWithTheSlabCorrectedAcceleration) {
   const double A = p.Lx * p.Ly;
   o.G = 0.5 * g0 * A / (2 * constants::pi * s.mass(0));
   s.set_self_gravity(o);
-  EXPECT_NEAR(s.self_gravity(0).z(), 0.5 * g0, 1e-15);
+  EXPECT_NEAR(s.self_gravity().acceleration(0).z(), 0.5 * g0, 1e-15);
   const double a = -g0 + 0.5 * g0;
   s.advance_to(5.0);
   const double t = s.time();
   EXPECT_NEAR(s.position(0).z(), 1.0 + 0.5 * a * t * t, 1e-12);
   EXPECT_NEAR(s.velocity(0).z(), a * t, 1e-14);
   // The energy account includes the field's work: KE = (work of g0 + work of the field).
-  EXPECT_NEAR(s.kinetic_energy(), s.external_work(), 1e-12 * s.kinetic_energy());
+  EXPECT_NEAR(s.kinetic_energy(), s.energy_account().work, 1e-12 * s.kinetic_energy());
 }
 
 // A stirred, falling column with the direct field: rebuilds recompute it, and a resumed run
@@ -54,7 +54,7 @@ TEST(DemSelfGravity, DirectFieldResumesBitIdentically) {
   straight.set_self_gravity(o);
   straight.step(6000);
   ASSERT_GT(straight.rebuild_count(), 5);
-  ASSERT_GT(straight.self_gravity(0).norm(), 1e-3);
+  ASSERT_GT(straight.self_gravity().acceleration(0).norm(), 1e-3);
 
   DemSystem first = make();
   first.set_self_gravity(o);

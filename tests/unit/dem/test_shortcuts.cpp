@@ -88,7 +88,7 @@ TEST(DemShortcuts, QuiescentSkipKeepsTheRollingOnsetAndSkipsTheWait) {
   ASSERT_GT(t_fast, 0);
   EXPECT_NEAR(t_fast, t_full, lag);
   // ... while most of the held phase was skipped, not integrated.
-  EXPECT_GT(fast.skipped_time(), 0.5 * t_expected);
+  EXPECT_GT(fast.quiescent_skip().skipped_time, 0.5 * t_expected);
   EXPECT_LT(fast.steps_taken(), full.steps_taken() / 2);
 }
 
@@ -114,14 +114,14 @@ TEST(DemShortcuts, QuiescentSkipResumesBitIdentically) {
   resumed.advance_to(40.0);
   std::remove(path.c_str());
 
-  ASSERT_GT(straight.skipped_time(), 10.0);
+  ASSERT_GT(straight.quiescent_skip().skipped_time, 10.0);
   EXPECT_EQ(straight.time(), resumed.time());
   EXPECT_EQ(straight.steps_taken(), resumed.steps_taken());
-  EXPECT_EQ(straight.skipped_time(), resumed.skipped_time());
+  EXPECT_EQ(straight.quiescent_skip().skipped_time, resumed.quiescent_skip().skipped_time);
   const Vec3 a = straight.position(0), b = resumed.position(0);
   EXPECT_EQ(std::memcmp(a.data(), b.data(), sizeof(double) * 3), 0);
-  const ContactHistory& h = straight.floor_history(0);
-  const ContactHistory& g = resumed.floor_history(0);
+  const ContactHistory& h = straight.contacts().floor_history[0];
+  const ContactHistory& g = resumed.contacts().floor_history[0];
   EXPECT_EQ(std::memcmp(&h, &g, sizeof h), 0);
 }
 
@@ -131,16 +131,16 @@ TEST(DemShortcuts, RestIsTestedOnTheState) {
   DemSystem s = tilting_sphere(10 * kDeg, 1e-9);  // constant tilted field from the start
   s.set_quiescent_skip(skip(1e-3));
   s.set_velocity(0, Vec3(0.01, 0, 0));  // moving: must be integrated
-  EXPECT_FALSE(s.at_rest());
+  EXPECT_FALSE(s.quiescent_skip().rests(s.rest_state()));
   s.advance_to(2.0);                    // friction stops it and it comes to rest
-  EXPECT_TRUE(s.at_rest());
+  EXPECT_TRUE(s.quiescent_skip().rests(s.rest_state()));
   const auto steps = s.steps_taken();
   s.advance_to(1000.0);
   EXPECT_EQ(s.time(), 1000.0);
   // Integrating would take 998 s / dt = 1.3e6 steps; the residual ringing (~1e-6 m/s) allows
   // jumps of ~100 s, each followed by a 50-step check interval.
   EXPECT_LT(s.steps_taken() - steps, 0.01 * 998.0 / s.dt());
-  EXPECT_GT(s.skipped_time(), 990.0);
+  EXPECT_GT(s.quiescent_skip().skipped_time, 990.0);
 }
 
 TEST(DemShortcuts, InconsistentSkipOptionsAreRefused) {
@@ -168,12 +168,12 @@ TEST(DemShortcuts, FrozenSubstrateHoldsStillAndCarriesTheGrainsAbove) {
   DemSystem s = tidesurf::dem::testing::random_column(150, 3, 0.5);
   s.set_acceleration([](double) { return Vec3(0, 0, -2.0); });
   s.advance_to(4.0);  // fallen and mostly settled
-  const std::size_t pairs_before = s.pair_list_size();
+  const std::size_t pairs_before = s.contacts().pairs.size();
   const std::size_t nf = s.freeze_below(0.15);
   ASSERT_GT(nf, 20u);
   ASSERT_LT(nf, s.size() - 20);
-  EXPECT_EQ(s.frozen_count(), nf);
-  EXPECT_LT(s.pair_list_size(), pairs_before);
+  EXPECT_EQ(s.particles().frozen_count(), nf);
+  EXPECT_LT(s.contacts().pairs.size(), pairs_before);
   std::vector<Vec3> frozen_at(s.size());
   for (std::size_t i = 0; i < s.size(); ++i) frozen_at[i] = s.position(i);
 
@@ -195,7 +195,7 @@ TEST(DemShortcuts, FrozenSubstrateHoldsStillAndCarriesTheGrainsAbove) {
   s.save(path);
   DemSystem back = DemSystem::load(path);
   std::remove(path.c_str());
-  EXPECT_EQ(back.frozen_count(), nf);
+  EXPECT_EQ(back.particles().frozen_count(), nf);
 }
 
 // ---- active set (island sleeping) ----
@@ -238,12 +238,12 @@ TEST(ActiveSet, ARestingColumnFallsAsleepAndStaysWhereTheFullRunKeepsIt) {
   full.advance_to(8.0);
   fast.advance_to(8.0);
   const double steps = static_cast<double>(fast.steps_taken());
-  const double slept = static_cast<double>(fast.slept_grain_steps());
+  const double slept = static_cast<double>(fast.active_set().slept_grain_steps);
   std::printf("asleep at the end %zu of %zu; grain-steps slept %.0f of %.0f (%.0f %%); largest position "
               "difference from the full run %.3g m\n",
-              fast.asleep_count(), fast.size(), slept, 150.0 * (steps - 4.0 / fast.dt()),
+              fast.active_set().asleep_count(), fast.size(), slept, 150.0 * (steps - 4.0 / fast.dt()),
               100.0 * slept / (150.0 * (8.0 - 4.0) / fast.dt()), max_distance(full, fast));
-  EXPECT_GT(fast.asleep_count(), fast.size() / 2);
+  EXPECT_GT(fast.active_set().asleep_count(), fast.size() / 2);
   EXPECT_GT(slept, 0.3 * 150.0 * (8.0 - 4.0) / fast.dt());
   EXPECT_LT(max_distance(full, fast), 2e-3);  // 4 % of the smallest radius (0.05 m)
 }
@@ -266,14 +266,14 @@ TEST(ActiveSet, ASleeperHitByAMovingGrainWakesAndTakesTheImpulse) {
   DemSystem full = pair_on_floor(), fast = pair_on_floor();
   fast.set_active_set(sleeping(1e-3, 1e-2, 1e-1, 3, 10));
   fast.advance_to(1.5);
-  ASSERT_TRUE(fast.asleep(0));
+  ASSERT_TRUE(fast.active_set().is_asleep(0));
   // 2 mm apart: the rolling resistance (mu_r beta g ~ 0.7 m/s^2) stops the mover in ~7 mm.
   for (DemSystem* s : {&full, &fast}) s->set_velocity(1, Vec3(-0.1, 0, 0));
   bool woke = false;
   for (int k = 0; k < 200; ++k) {  // 20 s: the mover rolls into the sleeper
     full.advance_to(full.time() + 0.1);
     fast.advance_to(fast.time() + 0.1);
-    woke = woke || (!fast.asleep(0) && fast.velocity(0).norm() > 1e-3);
+    woke = woke || (!fast.active_set().is_asleep(0) && fast.velocity(0).norm() > 1e-3);
   }
   EXPECT_TRUE(woke) << "the hit grain never woke and moved";
   const double vf = full.unwrapped_position(0).x() - 1.0, va = fast.unwrapped_position(0).x() - 1.0;
@@ -297,14 +297,14 @@ TEST(ActiveSet, TheDriveWakesASleeperAndTheRollingOnsetIsKept) {
   const double lag = ramp / theta_max * a.wake_acceleration + 2 * chunk +
                      a.check_interval * a.sleep_checks * fast.dt();
   std::printf("rolling onset: full %.2f s, active set %.2f s (allowed lag %.2f s); grain-steps slept %lld of %lld\n",
-              t_full, t_fast, lag, static_cast<long long>(fast.slept_grain_steps()),
+              t_full, t_fast, lag, static_cast<long long>(fast.active_set().slept_grain_steps),
               static_cast<long long>(fast.steps_taken()));
   ASSERT_GT(t_full, 0);
   EXPECT_GE(t_fast, t_full - chunk);
   EXPECT_LE(t_fast, t_full + lag);
   // Each wake (every 1e-3 rad of tilt, ~0.4 s here) costs the rest and sleep checks (150 steps)
   // and the ringing of the step: about half the steps are slept (0.48 measured).
-  EXPECT_GT(fast.slept_grain_steps(), fast.steps_taken() / 3) << "the sphere slept through much of the wait";
+  EXPECT_GT(fast.active_set().slept_grain_steps, fast.steps_taken() / 3) << "the sphere slept through much of the wait";
 }
 
 // Sleep-wake cycles keep the energy account: the drive turns by 4 deg every 1.5 s (every
@@ -326,17 +326,17 @@ TEST(ActiveSet, SleepWakeCyclesKeepTheEnergyAccount) {
   std::vector<bool> was(fast.size(), false);
   for (DemSystem* s : {&full, &fast}) s->set_acceleration(rocking);
   fast.advance_to(4.0);
-  const double scale_at_start = fast.energy_scale();
+  const double scale_at_start = fast.energy_account().scale();
   for (double t = 4.05; t < 16.0; t += 0.05) {
     full.advance_to(t);
     fast.advance_to(t);
-    worst_full = std::max(worst_full, full.energy_growth() / full.energy_scale());
-    worst_fast = std::max(worst_fast, fast.energy_growth() / fast.energy_scale());
+    worst_full = std::max(worst_full, full.energy_growth() / full.energy_account().scale());
+    worst_fast = std::max(worst_fast, fast.energy_growth() / fast.energy_account().scale());
     for (std::size_t i = 0; i < fast.size(); ++i) {
-      wakes += was[i] && !fast.asleep(i);
-      was[i] = fast.asleep(i);
+      wakes += was[i] && !fast.active_set().is_asleep(i);
+      was[i] = fast.active_set().is_asleep(i);
     }
-    peak_asleep = std::max(peak_asleep, fast.asleep_count());
+    peak_asleep = std::max(peak_asleep, fast.active_set().asleep_count());
   }
   std::printf("largest energy growth / scale: full run %.3g, active set %.3g; %zu wakes seen, up to %zu of %zu asleep\n",
               worst_full, worst_fast, wakes, peak_asleep, fast.size());
@@ -345,14 +345,14 @@ TEST(ActiveSet, SleepWakeCyclesKeepTheEnergyAccount) {
   EXPECT_LT(worst_fast, std::max(2.0 * worst_full, 0.01));
   // The engine's tally sees every wake (the samples above see those that outlast 0.05 s), and
   // a grain wakes only after it slept.
-  const auto& y = fast.active_tally();
+  const auto& y = fast.active_set().tally;
   EXPECT_GE(y.touch_wakes + y.drive_wakes, static_cast<std::int64_t>(wakes));
   EXPECT_GE(y.sleeps, y.touch_wakes + y.drive_wakes);
   EXPECT_GT(y.slept_kinetic_energy, 0.0);
   // The sleeps did not restart the account: its scale only grows (a restart resets it).
-  EXPECT_GE(fast.energy_scale(), scale_at_start);
+  EXPECT_GE(fast.energy_account().scale(), scale_at_start);
   EXPECT_GT(y.wake_kick_energy, 0.0);
-  EXPECT_EQ(full.active_tally().sleeps, 0);
+  EXPECT_EQ(full.active_set().tally.sleeps, 0);
 }
 
 TEST(ActiveSet, ResumesBitIdenticallyAndDoesNotDependOnTheThreadCount) {
@@ -371,9 +371,9 @@ TEST(ActiveSet, ResumesBitIdenticallyAndDoesNotDependOnTheThreadCount) {
   resumed.set_acceleration([](double) { return Vec3(0, 0, -2.0); });
   resumed.set_active_set(a);
   resumed.advance_to(6.0);
-  ASSERT_GT(straight.asleep_count(), 0u);
-  EXPECT_EQ(straight.asleep_count(), resumed.asleep_count());
-  EXPECT_EQ(straight.slept_grain_steps(), resumed.slept_grain_steps());
+  ASSERT_GT(straight.active_set().asleep_count(), 0u);
+  EXPECT_EQ(straight.active_set().asleep_count(), resumed.active_set().asleep_count());
+  EXPECT_EQ(straight.active_set().slept_grain_steps, resumed.active_set().slept_grain_steps);
   EXPECT_EQ(straight.steps_taken(), resumed.steps_taken());
   for (std::size_t i = 0; i < straight.size(); ++i) {
     const Vec3 x = straight.position(i), y = resumed.position(i);

@@ -101,7 +101,7 @@ TEST(ThreadTuner, AutomaticThreadsChangeNothingButTheSpeed) {
   EXPECT_GT(used_two, 0);
   const Particles& a = automatic.particles();
   const Particles& b = fixed.particles();
-  ASSERT_GT(fixed.contact_count(), 10u);  // the steps exercised contacts (25 here)
+  ASSERT_GT(fixed.contacts().touching_count(), 10u);  // the steps exercised contacts (25 here)
   EXPECT_EQ(std::memcmp(a.x.data(), b.x.data(), a.x.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(a.vz.data(), b.vz.data(), a.vz.size() * sizeof(double)), 0);
   EXPECT_EQ(std::memcmp(a.wy.data(), b.wy.data(), a.wy.size() * sizeof(double)), 0);
