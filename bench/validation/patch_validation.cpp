@@ -111,9 +111,11 @@ int main(int argc, char** argv) {
   const auto t0 = std::chrono::steady_clock::now();
   PatchCallbacks cb;
   cb.log = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
+  cb.progress = progress_every(5.0, name, cb.log);  // a line every 5 % with the time left
   if (variant == "tilt_reuse") {  // the donor patch tilts the shared bed first (its encounter is not run)
     PatchProtocol donor = P;
     run_patch(donor, drive_for(donor_slope), 0.0, 60.0, work + "_donor", cb);
+    cb.progress = progress_every(5.0, name, cb.log);  // the patch's own count from 0
   }
   const double prep0 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string header =

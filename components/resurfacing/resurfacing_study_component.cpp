@@ -144,30 +144,6 @@ Json dem_json(const std::vector<std::pair<std::string, std::string>>& dem) {
   return j;
 }
 
-/// A full-size patch runs for most of an hour: a line every 5 % with the time left (a patch
-/// resumed from its checkpoint starts part-way; the rate counts from there).
-std::function<void(double, const std::string&)> progress_every_5_percent(
-    const std::string& name, const std::function<void(const std::string&)>& log) {
-  struct State {
-    double wall_start = omp_get_wtime();
-    int reported = -1;
-    double first_fraction = -1;
-  };
-  auto st = std::make_shared<State>();
-  return [st, name, log](double fraction, const std::string& stage) {
-    if (st->first_fraction < 0) st->first_fraction = fraction;
-    const int step = static_cast<int>(fraction * 20.0);
-    if (step <= st->reported || fraction <= st->first_fraction) return;
-    st->reported = step;
-    const double wall = omp_get_wtime() - st->wall_start;
-    const double left = wall / (fraction - st->first_fraction) * (1.0 - fraction);
-    char line[200];
-    std::snprintf(line, sizeof line, "%s: %.0f %% (%s), %.1f min, ~%.0f min left", name.c_str(), 100.0 * fraction,
-                  stage.c_str(), wall / 60.0, std::max(0.0, left / 60.0));
-    log(line);
-  };
-}
-
 TableRun response_stage(const std::string& root, const std::vector<StudyCase>& cases, const Parameters& params,
                         const RunContext& ctx, const std::function<void(const std::string&)>& log) {
   const auto dem = dem_parameters(params);
@@ -298,7 +274,7 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
             const std::size_t k = units[batch[i]];
             const PatchUnitSpec spec = spec_of(k);
             dem::PatchCallbacks cb;
-            if (!ctx.quiet) cb.progress = progress_every_5_percent(unit_name(k), log);
+            if (!ctx.quiet) cb.progress = dem::progress_every(5.0, unit_name(k), log);
             run_patch_unit(spec, history.at(k), cb);
             if (!set.patch_store.empty())
               store_patch(patch_dir(spec.out_dir, spec.facet), patch_dir(set.patch_store + "/" + case_of(k), spec.facet));

@@ -10,6 +10,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <sstream>
 #include "framework/angles.hpp"
 #include "framework/output_file.hpp"
@@ -491,6 +492,29 @@ void run_encounter(const Stages& st, DemSystem& sys, const std::function<Vec3(do
 }
 
 }  // namespace
+
+std::function<void(double, const std::string&)> progress_every(double percent, const std::string& name,
+                                                                const std::function<void(const std::string&)>& log) {
+  struct State {
+    std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
+    int reported = -1;
+    double first_fraction = -1;
+  };
+  auto st = std::make_shared<State>();
+  const double per = std::max(percent, 0.1) / 100.0;
+  return [st, name, log, per](double fraction, const std::string& stage) {
+    const int step = static_cast<int>(fraction / per);
+    if (st->first_fraction < 0) st->first_fraction = fraction, st->reported = step;  // the start: no line
+    if (step <= st->reported || fraction <= st->first_fraction) return;
+    st->reported = step;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - st->start).count();
+    const double left = wall / (fraction - st->first_fraction) * (1.0 - fraction);
+    char line[200];
+    std::snprintf(line, sizeof line, "%s: %.0f %% (%s), %.1f min, ~%.0f min left", name.c_str(), 100.0 * fraction,
+                  stage.c_str(), wall / 60.0, std::max(0.0, left / 60.0));
+    log(line);
+  };
+}
 
 PatchRun run_patch(const PatchProtocol& P, const std::function<Vec3(double)>& encounter, double t0, double t1,
                    const std::string& work_dir, const PatchCallbacks& cb) {

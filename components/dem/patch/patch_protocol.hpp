@@ -107,6 +107,13 @@ struct PatchCallbacks {
   std::function<void(double fraction, const std::string& stage)> progress;
 };
 
+/// A progress callback that logs a line each `percent` of the patch with the wall time and the
+/// time left, e.g. "random_5/patch_2002: 35 % (tilt), 12.3 min, ~23 min left" (a full-size
+/// patch runs for most of an hour). A patch resumed from its checkpoint starts part-way; the
+/// rate counts from there.
+std::function<void(double fraction, const std::string& stage)> progress_every(
+    double percent, const std::string& name, const std::function<void(const std::string&)>& log);
+
 /// Run one patch. `encounter(t)` is the facet's acceleration in the patch frame (z outward
 /// normal, x initial downslope) for t in [t0, t1] (s from the epoch). Checkpoints go to
 /// `work_dir` (created). Throws DemStabilityError, DemFileError, std::invalid_argument.

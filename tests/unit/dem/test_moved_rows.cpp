@@ -110,3 +110,25 @@ TEST(MovedRows, SummaryGivesTheEarliestRecordWithTheMostGrainsMoving) {
   for (auto& r : rows) r.moving = 0;
   ASSERT_EQ(moving_summary(rows).size(), 1u);  // nothing moved: no time to give
 }
+
+// The progress lines of a long patch: one per 5 % crossed (not per call), naming the patch,
+// the percentage and the stage, with a time left; a patch resumed part-way reports from there.
+TEST(PatchProgress, OneLinePerStepCrossedWithStageAndTimeLeft) {
+  std::vector<std::string> lines;
+  auto progress = progress_every(5.0, "random_5/patch_2002", [&](const std::string& l) { lines.push_back(l); });
+  for (double f : {0.0, 0.01, 0.049, 0.05, 0.051, 0.07, 0.12, 0.5, 1.0}) progress(f, f < 0.33 ? "tilt" : "encounter");
+  ASSERT_EQ(lines.size(), 4u);  // at 0.05, 0.12, 0.5 and 1.0; none at the start, 0.01, 0.049, 0.051, 0.07
+  EXPECT_EQ(lines[0].rfind("random_5/patch_2002: 5 % (tilt), ", 0), 0u) << lines[0];
+  EXPECT_NE(lines[0].find("min left"), std::string::npos) << lines[0];
+  EXPECT_EQ(lines[1].rfind("random_5/patch_2002: 12 % (tilt)", 0), 0u) << lines[1];
+  EXPECT_EQ(lines[2].rfind("random_5/patch_2002: 50 % (encounter)", 0), 0u) << lines[2];
+  EXPECT_NE(lines.back().find("~0 min left"), std::string::npos) << lines.back();
+
+  std::vector<std::string> resumed;
+  auto again = progress_every(5.0, "p", [&](const std::string& l) { resumed.push_back(l); });
+  again(0.62, "encounter");  // the first call of a resumed patch: its starting point, no line
+  EXPECT_TRUE(resumed.empty());
+  again(0.66, "encounter");
+  ASSERT_EQ(resumed.size(), 1u);
+  EXPECT_EQ(resumed[0].rfind("p: 66 % (encounter)", 0), 0u) << resumed[0];
+}
