@@ -6,7 +6,8 @@ mean +- std, and each variant's per-seed difference from the full run beside the
 bed-to-bed spread.
     bench/validation/summarize.py [results.csv] [--law N]
 Only rows with status ok count. half_box rows (box/2, count/4) are grouped under the full box
-they stand in for. The verdict column applies the rule of docs/accuracy-vs-speed.md: a shortcut
+they stand in for, and so is a full run of half the box and a quarter of the grains (the same
+bed). The verdict column applies the rule of docs/accuracy-vs-speed.md: a shortcut
 is "within the spread" when the mean of its per-seed differences in resurfaced % lies inside
 one standard deviation of the full runs across seeds and no seed differs by more than two; a
 comparison needs at least 2 common seeds, and seeds whose full run moved fewer than 10 grains
@@ -25,6 +26,7 @@ if "--law" in sys.argv:
     path = args[0] if args else "bench/validation/results.csv"
 
 drives = OrderedDict()
+halves = OrderedDict()
 with open(path) as f:
     for r in csv.DictReader(f):
         if r["status"] != "ok":
@@ -36,6 +38,18 @@ with open(path) as f:
         key = (law, r["contact"], r["prep"], f"{box:g}", r["slope_deg"], r["rise_deg"])
         # The last ok row of a (variant, seed) wins: a rerun supersedes.
         drives.setdefault(key, OrderedDict()).setdefault(r["variant"], OrderedDict())[r["seed"]] = r
+        if r["variant"] == "full":
+            # A full run is also the half_box run of the box twice its size (same seed, box/2,
+            # count/4: the same bed), used there when that box has full runs of its own.
+            twice = (law, r["contact"], r["prep"], f"{2 * box:g}", r["slope_deg"], r["rise_deg"])
+            halves.setdefault(twice, OrderedDict())[r["seed"]] = r
+
+
+for key, rows in halves.items():
+    if key in drives and "full" in drives[key]:
+        hb = drives[key].setdefault("half_box", OrderedDict())
+        for seed, r in rows.items():
+            hb.setdefault(seed, r)
 
 
 def mean_sd(v):
