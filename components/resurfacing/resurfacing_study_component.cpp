@@ -334,8 +334,9 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
   if (ctx.rank == 0) {
     write_file_atomic(dir + "/patches.csv", patches_csv(patches));
     write_bins_csv(dir + "/bins.csv", run.table.bins);
-    const std::string note = plot("plot_bins.py", {dir + "/bins.csv", dir + "/bins.png"});
-    if (!note.empty()) log(note);
+    for (const std::string& note : {plot("plot_bins.py", {dir + "/bins.csv", dir + "/bins.png"}),
+                                    plot("plot_motion_times.py", {dir + "/patches.csv", dir + "/motion_times.png"})})
+      if (!note.empty()) log(note);
     write_file_atomic(dir + "/response.json", json_text(j));  // last: its presence means finished
   }
   if (ctx.barrier) ctx.barrier();

@@ -11,6 +11,7 @@
 #include <fstream>
 #include <string>
 
+#include "components/resurfacing/response_table.hpp"
 #include "components/resurfacing/resurfacing_statistics.hpp"
 
 using namespace tidesurf;
@@ -102,4 +103,29 @@ TEST_F(PlotScripts, OrientationsFigure) {
   ASSERT_EQ(run("plot_orientations.py", "'" + (dir_ / "orientations.csv").string() + "' '" +
                                             (dir_ / "orientations.png").string() + "'"), 0) << log();
   EXPECT_TRUE(is_png(dir_ / "orientations.png"));
+}
+
+TEST_F(PlotScripts, MotionTimesFromTheResponseTable) {
+  // patches.csv from the C++ writer: three patches moved (first motion -25, -40 and -10 min;
+  // most moving -20, -5 and +15 min), one did not (NaN times).
+  std::vector<ResponsePatch> p(4);
+  const double first[] = {-1500, -2400, -600, std::nan("")}, most[] = {-1200, -300, 900, std::nan("")};
+  for (int k = 0; k < 4; ++k) {
+    p[k].orientation = "x";
+    p[k].facet = 10 + k;
+    p[k].moved = k < 3 ? 5 : 0;
+    p[k].first_motion_s = first[k];
+    p[k].most_moving_s = most[k];
+  }
+  std::ofstream(dir_ / "patches.csv") << patches_csv(p);
+  ASSERT_EQ(run("plot_motion_times.py", "'" + (dir_ / "patches.csv").string() + "' '" +
+                                            (dir_ / "times.png").string() + "'"), 0) << log();
+  EXPECT_TRUE(is_png(dir_ / "times.png"));
+  // The printed summary is the figure's numbers: 2 of the 3 first motions and 2 of the 3 peaks
+  // fall within the half hour before perigee.
+  EXPECT_NE(log().find("first grain moved: 3 of 4 patches; median -25 min; 67 % in [-30, 0] min"), std::string::npos) << log();
+  EXPECT_NE(log().find("most grains moving: 3 of 4 patches; median -5 min; 67 % in [-30, 0] min"), std::string::npos) << log();
+  std::ofstream(dir_ / "bad.csv") << "a,b\n1,2\n";
+  EXPECT_NE(run("plot_motion_times.py", "'" + (dir_ / "bad.csv").string() + "' '" + (dir_ / "bad.png").string() + "'"), 0);
+  EXPECT_NE(log().find("header must hold"), std::string::npos) << log();
 }
