@@ -69,7 +69,7 @@ def fmt(m, s, digits=2):
 order = ["full", "half_box", "tilt_reuse", "skip_fine", "short_prep", "active", "active_fine"]
 for (law, contact, prep, box, slope, rise), variants in drives.items():
     print(f"\nlaw {law}, contact {contact}, {prep} bed, {box} x {box} m reference box, slope {slope} deg + {rise} deg rise\n")
-    print("| variant | seeds | moved per seed | resurfaced % per seed | resurfaced % mean +- sd | "
+    print("| variant | seeds | moved per seed (top layer) | resurfaced % per seed | resurfaced % mean +- sd | "
           "difference from full (mean +- sd over seeds) | verdict | wall s (mean) |")
     print("| --- | --- | --- | --- | --- | --- | --- | --- |")
     full = variants.get("full", {})
@@ -79,7 +79,7 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
         rows = variants[v]
         seeds = list(rows)
         pct = [float(rows[s]["resurfaced_pct"]) for s in seeds]
-        moved = " / ".join(rows[s]["moved"] for s in seeds)
+        moved = " / ".join(f'{rows[s]["moved"]} ({rows[s]["counted"]})' for s in seeds)
         per = " / ".join(f"{p:.2f}" for p in pct)
         m, s = mean_sd(pct)
         wall = sum(float(rows[s]["wall_s"]) for s in seeds) / len(seeds)
