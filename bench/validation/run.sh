@@ -29,9 +29,12 @@ mkdir -p "$logs"
 running=0
 for seed in $seeds; do
   for v in $variants; do
-    # A row's box and grains are the variant's own (half_box: box/2, count/4).
+    # A row's box and grains are the variant's own (half_box: box/2, count/4, so a full row of
+    # that box and count is the same bed's run and stands for it).
+    rbox=$box rcount=$count
+    if [[ $v == half_box ]]; then rbox=$(awk -v b="$box" 'BEGIN { print b / 2 }'); rcount=$((count / 4)); fi
     if awk -F, -v v="$v" -v c="$contact" -v p="$prep" -v s="$seed" -v sl="$slope" -v r="$rise" \
-         -v law="$law" 'NR > 1 && $1 == v && $2 == c && $3 == p && $6 == s && $7 + 0 == sl + 0 && $8 + 0 == r + 0 && $19 == "ok" && $21 == law { f = 1 } END { exit !f }' "$results"; then
+         -v law="$law" -v bx="$rbox" -v n="$rcount" 'NR > 1 && ($1 == v || (v == "half_box" && $1 == "full")) && $2 == c && $3 == p && $4 + 0 == bx + 0 && $5 + 0 == n + 0 && $6 == s && $7 + 0 == sl + 0 && $8 + 0 == r + 0 && $19 == "ok" && $21 == law { f = 1 } END { exit !f }' "$results"; then
       continue
     fi
     log="$logs/${v}_${contact}_${prep}_${box}m_s${seed}_${slope}_${rise}.log"
