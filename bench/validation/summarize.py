@@ -11,7 +11,9 @@ bed). The verdict column applies the rule of docs/accuracy-vs-speed.md: a shortc
 is "within the spread" when the mean of its per-seed differences in resurfaced % lies inside
 one standard deviation of the full runs across seeds and no seed differs by more than two; a
 comparison needs at least 2 common seeds, and seeds whose full run moved fewer than 10 grains
-are named (they compare little)."""
+are named (they compare little). Beside it, the paired t statistic of the per-seed differences
+(mean over its standard error): a shift the same on every seed shows there even when the
+beds' spread is wider than it."""
 import csv
 import math
 import sys
@@ -89,7 +91,10 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
             d = [float(rows[x]["resurfaced_pct"]) - float(full[x]["resurfaced_pct"]) for x in common]
             if len(common) >= 2 and not math.isnan(full_sd):
                 dm, ds = mean_sd(d)
-                diff_txt = f"{fmt(dm, ds)} ({len(common)} seeds)"
+                # The paired t statistic: whether the per-seed differences are consistent with 0
+                # (|t| of a few or more: a systematic shift, even when inside the spread).
+                t = dm / (ds / math.sqrt(len(common))) if ds > 0 else math.inf * (1 if dm else 0)
+                diff_txt = f"{fmt(dm, ds)} ({len(common)} seeds, paired t {t:+.1f})"
                 inside = abs(dm) <= full_sd and all(abs(x) <= 2 * full_sd for x in d)
                 verdict = ("within" if inside else "outside") + f" the spread ({full_sd:.2f})"
             elif common:
