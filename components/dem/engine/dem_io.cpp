@@ -214,7 +214,11 @@ DemSystem DemSystem::load(const std::string& path) {
   DemSystem s;
   // Version 1 stored DemParams as its raw in-memory struct (same build layout).
   s.params_ = (ver == 1) ? r.get<DemParams>() : get_params(r, ver);
-  validate(s.params_);
+  try {  // parameters out of range in a file are a bad file (no writer stores them)
+    validate(s.params_);
+  } catch (const DemParamError& e) {
+    throw DemFileError("DEM bed file " + path + ": stored parameters are invalid (" + e.what() + ")");
+  }
   s.c_.k_n = r.get<double>(); s.c_.k_t = r.get<double>(); s.c_.dt = r.get<double>();
   s.c_.alpha_n = r.get<double>(); s.c_.alpha_t = r.get<double>();
   s.c_.m_max = r.get<double>(); s.c_.m_min = r.get<double>();

@@ -203,6 +203,20 @@ TEST(DemEngine, BedHeaderSizeBeyondTheFileIsRefusedBeforeAllocating) {
   std::remove(path.c_str());
 }
 
+// A bed file whose checksum is right but whose stored parameters are out of range (the fuzz
+// bed harness made one in its hour on 12-21: max_overlap_fraction 0, with the CRC matched) is a
+// bad file, refused as DemFileError naming the parameter; it escaped as DemParamError.
+TEST(DemEngine, BedWithStoredParametersOutOfRangeIsABadFile) {
+  const std::string path = std::string(TIDESURF_SOURCE_DIR) + "/tests/fuzz/corpus/bed/stored_params_invalid";
+  try {
+    DemSystem::load(path);
+    FAIL() << "a bed with max_overlap_fraction = 0 was accepted";
+  } catch (const DemFileError& e) {
+    EXPECT_NE(std::string(e.what()).find("stored parameters are invalid"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("max_overlap_fraction = 0"), std::string::npos) << e.what();
+  }
+}
+
 // A colliding pair drifting across x = Lx while in contact: after the wrap the contact (and
 // its tangential history) is intact and the collision outcome equals the same collision far
 // from the boundary (to rounding: the shifted coordinates differ by Lx in the last bits).
