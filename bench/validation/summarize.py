@@ -4,7 +4,9 @@ bench/validation/results.csv: for each drive (contact law, contact, preparation,
 slope, rise), one row per variant with the moved grains and resurfaced % of every seed, their
 mean +- std, and each variant's per-seed difference from the full run beside the full runs'
 bed-to-bed spread.
-    bench/validation/summarize.py [results.csv] [--law N]
+    bench/validation/summarize.py [results.csv] [--law N] [--doc FILE]
+--doc writes the table into FILE between the lines "<!-- validation table, law N: ... -->" and
+"<!-- end of the law-N validation table -->" (docs/accuracy-vs-speed.md) instead of printing it.
 Only rows with status ok count. half_box rows (box/2, count/4) are grouped under the full box
 they stand in for, and so is a full run of half the box and a quarter of the grains (the same
 bed). The verdict column applies the rule of docs/accuracy-vs-speed.md: a shortcut
@@ -19,13 +21,23 @@ import math
 import sys
 from collections import OrderedDict
 
-args = [a for a in sys.argv[1:] if not a.startswith("--")]
+import io
+import re
+
+
+def option(name):
+    if name not in sys.argv:
+        return None
+    k = sys.argv.index(name)
+    if k + 1 >= len(sys.argv):
+        sys.exit(f"summarize.py: {name} needs a value")
+    return sys.argv[k + 1]
+
+
+law_filter, doc = option("--law"), option("--doc")
+args = [a for a in sys.argv[1:] if not a.startswith("--") and a not in (law_filter, doc)]
 path = args[0] if args else "bench/validation/results.csv"
-law_filter = None
-if "--law" in sys.argv:
-    law_filter = sys.argv[sys.argv.index("--law") + 1]
-    args = [a for a in args if a != law_filter]
-    path = args[0] if args else "bench/validation/results.csv"
+out = io.StringIO() if doc else sys.stdout
 
 drives = OrderedDict()
 halves = OrderedDict()
@@ -70,10 +82,10 @@ def fmt(m, s, digits=2):
 
 order = ["full", "half_box", "tilt_reuse", "skip_fine", "short_prep", "active", "active_fine"]
 for (law, contact, prep, box, slope, rise), variants in drives.items():
-    print(f"\nlaw {law}, contact {contact}, {prep} bed, {box} x {box} m reference box, slope {slope} deg + {rise} deg rise\n")
+    print(f"\nlaw {law}, contact {contact}, {prep} bed, {box} x {box} m reference box, slope {slope} deg + {rise} deg rise\n", file=out)
     print("| variant | seeds | moved per seed (top layer) | resurfaced % per seed | resurfaced % mean +- sd | "
-          "difference from full (mean +- sd over seeds) | verdict | wall s (mean) |")
-    print("| --- | --- | --- | --- | --- | --- | --- | --- |")
+          "difference from full (mean +- sd over seeds) | verdict | wall s (mean) |", file=out)
+    print("| --- | --- | --- | --- | --- | --- | --- | --- |", file=out)
     full = variants.get("full", {})
     full_pct = [float(r["resurfaced_pct"]) for r in full.values()]
     _, full_sd = mean_sd(full_pct)
@@ -104,4 +116,15 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
             few = [x for x in seeds if int(rows[x]["moved"]) < 10]
             if few:
                 verdict = "moved < 10 on seed " + ", ".join(few)
-        print(f"| {v} | {','.join(seeds)} | {moved} | {per} | {fmt(m, s)} | {diff_txt} | {verdict} | {wall:.0f} |")
+        print(f"| {v} | {','.join(seeds)} | {moved} | {per} | {fmt(m, s)} | {diff_txt} | {verdict} | {wall:.0f} |", file=out)
+
+if doc:
+    law = law_filter or "N"
+    start = f"<!-- validation table, law {law}: bench/validation/summarize.py --law {law} -->\n"
+    end = f"\n<!-- end of the law-{law} validation table -->"
+    text = open(doc).read()
+    if start not in text or end not in text:
+        sys.exit(f"summarize.py: {doc}: no markers '{start.strip()}' ... '{end.strip()}' to write between")
+    i, j = text.index(start) + len(start), text.index(end)
+    open(doc, "w").write(text[:i] + out.getvalue().strip() + text[j:])
+    print(f"summarize.py: wrote the law-{law} table into {doc}")
