@@ -75,6 +75,14 @@ gtest_discover_tests(test_dem_engine_alone DISCOVERY_TIMEOUT 120)
 # Checks of examples/, the Python module and the installed package (shell and Python drivers).
 add_subdirectory(ecosystem)
 
+# The validation table's summary script (bench/validation/summarize.py) on a synthetic results
+# file whose verdicts are known (the docs' near-failure table is written by it).
+find_program(TIDESURF_PYTHON3 python3)
+if(TIDESURF_PYTHON3)
+  add_test(NAME validation_summary
+           COMMAND ${TIDESURF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/test_validation_summary.py)
+endif()
+
 # Fuzz harnesses (tests/fuzz): one ordinary program replays each committed corpus as a ctest
 # test on every build; with -DTIDESURF_FUZZ=ON and clang each harness is also a libFuzzer
 # binary (bench/fuzz.md has the long-run command).

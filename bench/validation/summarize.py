@@ -74,10 +74,10 @@ def mean_sd(v):
     return m, s
 
 
-def fmt(m, s, digits=2):
+def fmt(m, s, digits=2, sign=""):
     if math.isnan(m):
         return "-"
-    return f"{m:.{digits}f}" + ("" if math.isnan(s) else f" +- {s:.{digits}f}")
+    return f"{m:{sign}.{digits}f}" + ("" if math.isnan(s) else f" +- {s:.{digits}f}")
 
 
 order = ["full", "half_box", "tilt_reuse", "skip_fine", "short_prep", "active", "active_fine"]
@@ -105,8 +105,11 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
                 dm, ds = mean_sd(d)
                 # The paired t statistic: whether the per-seed differences are consistent with 0
                 # (|t| of a few or more: a systematic shift, even when inside the spread).
-                t = dm / (ds / math.sqrt(len(common))) if ds > 0 else math.inf * (1 if dm else 0)
-                diff_txt = f"{fmt(dm, ds)} ({len(common)} seeds, paired t {t:+.1f})"
+                if ds > 1e-9 * max(1.0, abs(dm)):
+                    paired = f"paired t {dm / (ds / math.sqrt(len(common))):+.1f}"
+                else:
+                    paired = "the same on every seed"
+                diff_txt = f"{fmt(dm, ds, sign='+')} ({len(common)} seeds, {paired})"
                 inside = abs(dm) <= full_sd and all(abs(x) <= 2 * full_sd for x in d)
                 verdict = ("within" if inside else "outside") + f" the spread ({full_sd:.2f})"
             elif common:
