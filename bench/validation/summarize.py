@@ -22,7 +22,6 @@ import sys
 from collections import OrderedDict
 
 import io
-import re
 
 
 def option(name):
