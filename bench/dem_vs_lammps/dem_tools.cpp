@@ -5,7 +5,13 @@
 //                                       steps the bed under g = 1e-4 m/s^2 and prints the
 //                                       wall time and particle-steps/s; the grains are first
 //                                       renumbered in space (sort_spatially, as build_bed
-//                                       delivers them) unless "as-is" is given
+//                                       delivers them) unless "as-is" is given; also prints
+//                                       state=<hash> of every position, velocity and spin
+//                                       after the run (FNV-1a of their bits): two builds that
+//                                       print the same hash computed the same bits
+//                                       DEM_TOOLS_SIDEWAYS=A (m/s^2) adds a drive along x that
+//                                       makes the bed slide and caps the springs (the rare
+//                                       branches of the contact law), for such comparisons
 //   dem_tools run-seed BED.bin STEPS THREADS
 //                                       the same with the seed's contact (k_n per pair, from
 //                                       its damping table; dem.patch's default) put on the bed
@@ -28,7 +34,9 @@
 #include <random>
 #include <vector>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <string>
 
@@ -46,6 +54,19 @@ double rate_of(DemSystem s, long steps) {
   s.step(steps);
   const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return static_cast<double>(s.size()) * static_cast<double>(steps) / sec;
+}
+
+/// FNV-1a over the bits of every grain's position, velocity and spin.
+std::uint64_t state_hash(const DemSystem& s) {
+  const Particles& p = s.particles();
+  std::uint64_t h = 1469598103934665603ull;
+  for (const auto* a : {&p.x, &p.y, &p.z, &p.vx, &p.vy, &p.vz, &p.wx, &p.wy, &p.wz})
+    for (const double v : *a) {
+      std::uint64_t b;
+      std::memcpy(&b, &v, sizeof b);
+      for (int k = 0; k < 8; ++k) h = (h ^ ((b >> (8 * k)) & 0xff)) * 1099511628211ull;
+    }
+  return h;
 }
 
 /// new index k = old index perm[k]: a random shuffle, within tiles of `tile` particles when
@@ -78,7 +99,9 @@ int main(int argc, char** argv) {
   }
   const std::string cmd = argv[1];
   DemSystem s = DemSystem::load(argv[2]);
-  s.set_acceleration([](double) { return Vec3(0, 0, -1e-4); });
+  const char* side = std::getenv("DEM_TOOLS_SIDEWAYS");
+  const double ax = side ? std::atof(side) : 0.0;
+  s.set_acceleration([ax](double) { return Vec3(ax, 0, -1e-4); });
   if (cmd == "export") {
     const Particles& p = s.particles();
     double zmax = 0, mean_mass = 0;
@@ -136,9 +159,10 @@ int main(int argc, char** argv) {
     s.step(steps);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("tidesurf threads=%s order=%s contact=%s steps=%ld wall=%.4f s rate=%.4g particle-steps/s "
-                "contacts=%zu\n",
+                "contacts=%zu state=%016llx\n",
                 argv[4], sorted ? "sorted" : "as-is", cmd == "run-seed" ? "seed_table" : "constant", steps, sec,
-                static_cast<double>(s.size()) * steps / sec, s.contacts().touching_count());
+                static_cast<double>(s.size()) * steps / sec, s.contacts().touching_count(),
+                static_cast<unsigned long long>(state_hash(s)));
     return 0;
   }
   if (cmd == "orders" && argc >= 5) {
