@@ -26,14 +26,48 @@ std::string safe_name(const std::string& s) {
   return out;
 }
 
+/// A whole number of the sweep block (range.from, range.count) within [lo, hi], or an
+/// InputError at its line naming what is valid.
+long sweep_integer(const YAML::Node& n, const std::string& path, const std::string& key, long lo, long hi) {
+  const SourceLocation at = location_of(n, path, key);
+  const std::string what = "'" + key.substr(key.rfind('.') + 1) + "' is a whole number from " + std::to_string(lo) +
+                           " to " + std::to_string(hi);
+  if (!n.IsScalar()) throw InputError(at, what);
+  const std::string text = n.Scalar();
+  std::size_t used = 0;
+  long v = 0;
+  try {
+    v = std::stol(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used == 0 || used != text.size() || v < lo || v > hi) throw InputError(at, what + "; got '" + text + "'");
+  return v;
+}
+
+std::vector<SweepCase> read_sweep_block(const YAML::Node& root, const std::string& path);
+
 }  // namespace
 
 std::vector<SweepCase> read_sweep(const std::string& path, const std::vector<std::string>& overrides) {
   YAML::Node root = parse_scenario_yaml(read_scenario_text(path), path);
-  std::vector<SweepCase> cases;
-  if (!root.IsMap()) return cases;
+  if (!root.IsMap()) return {};
   for (const auto& o : overrides)
     if (o.rfind("sweep.", 0) == 0) apply_override(&root, o);
+  // A node of the wrong kind (a list where a name belongs) is refused at its line, not
+  // thrown out of yaml-cpp as a conversion error (found by the scenario fuzz harness).
+  try {
+    return read_sweep_block(root, path);
+  } catch (const YAML::Exception& e) {
+    throw InputError(SourceLocation{path, e.mark.line + 1, e.mark.column + 1, "sweep"},
+                     "the sweep block has a value of the wrong kind (" + e.msg +
+                         "): names and keys are single values, 'cases' a map of maps, 'values' a list");
+  }
+}
+
+namespace {
+std::vector<SweepCase> read_sweep_block(const YAML::Node& root, const std::string& path) {
+  std::vector<SweepCase> cases;
   YAML::Node sweep = root["sweep"];
   if (!sweep || sweep.IsNull()) return cases;
   SourceLocation where = location_of(sweep, path, "sweep");
@@ -93,9 +127,9 @@ std::vector<SweepCase> read_sweep(const std::string& path, const std::vector<std
   } else if (YAML::Node r = sweep["range"]) {
     SourceLocation rw = location_of(r, path, "sweep.range");
     if (!r.IsMap() || !r["count"]) throw InputError(rw, "'range' is {from: N, count: M} (integers)");
-    long from = r["from"] ? r["from"].as<long>() : 0;
-    long count = r["count"].as<long>();
-    if (count < 1 || count > 100000) throw InputError(rw, "'count' must be between 1 and 100000");
+    // |from| is bounded so that from + count - 1 cannot overflow.
+    const long from = r["from"] ? sweep_integer(r["from"], path, "sweep.range.from", -1000000000000L, 1000000000000L) : 0;
+    const long count = sweep_integer(r["count"], path, "sweep.range.count", 1, 100000);
     for (long i = 0; i < count; ++i) {
       values.push_back(std::to_string(from + i));
       value_origins.push_back(rw);
@@ -107,6 +141,7 @@ std::vector<SweepCase> read_sweep(const std::string& path, const std::vector<std
     cases.push_back({safe_name(prefix + "_" + values[i]), {k + "=" + values[i]}, {value_origins[i]}});
   return cases;
 }
+}  // namespace
 
 LoadOptions case_options(const LoadOptions& options, const SweepCase& c) {
   LoadOptions o = options;

@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <unordered_map>
@@ -35,7 +36,8 @@ void check_indices(const TriangleMesh& m) {
       const int i = m.facets[f][k];
       if (i < 0 || i >= nv)
         throw MeshError(m.source + ": " + m.describe_facet(static_cast<int>(f)) +
-                        " references vertex " + std::to_string(i + m.index_base) + " (" +
+                        " references vertex " + std::to_string(static_cast<long long>(i) + m.index_base) +
+                        (i == std::numeric_limits<int>::max() ? " or more" : "") + " (" +
                         std::to_string(m.index_base) + "-based as in the file) but there are " +
                         std::to_string(nv) + " vertices; valid indices are " +
                         std::to_string(m.index_base) + ".." +

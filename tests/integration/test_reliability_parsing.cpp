@@ -129,6 +129,26 @@ TEST(ReliabilityParsing, EmptySweepsAndFolderEscapingCaseNamesAreExit2) {
   }
 }
 
+TEST(ReliabilityParsing, SweepValuesOfTheWrongKindAreExit2AtTheirLine) {
+  // Found by the scenario fuzz harness (12-21): 'count: sweep3' escaped yaml-cpp's conversion as
+  // an uncaught exception (terminate); a list as the key, likewise. A 'from' near LONG_MAX made
+  // from + i overflow.
+  std::string dir = temp_dir("rel_sweep_kind");
+  struct Case {
+    std::string sweep, line, expect;
+  };
+  for (const Case& c :
+       {Case{"sweep:\n  key: run.threads\n  range: {from: 0, count: sweep3}\n", ":9:",
+             "'count' is a whole number from 1 to 100000; got 'sweep3'"},
+        Case{"sweep:\n  key: run.threads\n  range: {from: 9223372036854775807, count: 3}\n", ":9:",
+             "'from' is a whole number from -1000000000000 to 1000000000000"},
+        Case{"sweep:\n  key: run.threads\n  range: {from: [1], count: 2}\n", ":9:", "'from' is a whole number"},
+        Case{"sweep:\n  key: [run.threads]\n  values: [1, 2]\n", ":8:", "a value of the wrong kind"}}) {
+    std::string s = write(dir + "/s.yaml", kBase + c.sweep);
+    expect_both_refuse(s, "--out " + dir + "/out", {s + c.line, c.expect});
+  }
+}
+
 TEST(ReliabilityParsing, ANulByteInTheFileIsExit2AtItsPlace) {
   // Before: yaml-cpp dropped the NUL, read the sync as 600 s and the run went on with exit 0.
   std::string dir = temp_dir("rel_nul");

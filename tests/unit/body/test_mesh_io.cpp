@@ -5,6 +5,7 @@
 
 #include <fstream>
 
+#include "components/body/mesh_check.hpp"
 #include "components/body/mesh_io.hpp"
 
 using namespace tidesurf;
@@ -133,6 +134,24 @@ TEST(MeshIo, CountsBeyondTheFileAreRefusedWithoutOverflow) {
     ADD_FAILURE() << "a count of 1e26 facets was accepted";
   } catch (const MeshError& e) {
     EXPECT_THAT(e.what(), HasSubstr("tidesurf_mesh_huge_count.txt:1: header announces 3 vertices and 100000000000000000000000000 facets (more than the file's"));
+  }
+}
+
+TEST(MeshIo, AVertexIndexBeyondTheIntRangeIsReportedWithoutOverflow) {
+  // Found by the libFuzzer run of 12-21 (fuzz_mesh, UBSan): an OBJ index of 7888888888888 is
+  // kept as INT_MAX for the range check, whose message then added the index base (signed
+  // overflow, undefined).
+  const std::string path = ::testing::TempDir() + "/tidesurf_mesh_huge_index.obj";
+  {
+    std::ofstream f(path);
+    f << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 2 4\nf 1 3 4\nf 2 3 7888888888888\n";
+  }
+  try {
+    TriangleMesh m = read_mesh(path, MeshReadOptions{});
+    check_mesh(m);
+    ADD_FAILURE() << "an index of 7888888888888 with 4 vertices was accepted";
+  } catch (const MeshError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("references vertex 2147483648 or more (1-based as in the file) but there are 4 vertices"));
   }
 }
 
