@@ -133,7 +133,7 @@ target_link_libraries(tidesurf_dem_engine PUBLIC Eigen3::Eigen OpenMP::OpenMP_CX
                       PRIVATE ZLIB::ZLIB tidesurf_warnings)
 # No floating-point traps in the engine: with -ftrapping-math (g++'s default) a select
 # between values that might trap stays a branch on AVX2 (AVX-512 masks it), and the contact
-# law's loop runs scalar: 1.6x slower on the Zen 3 host (docs/performance.md, 12-21). Values
+# law's loop runs scalar: ~1.4x slower on the Zen 3 host (docs/performance.md, 12-21). Values
 # are unchanged (no reassociation; the engine reads no FP exception flags): same state hash.
 target_compile_options(tidesurf_dem_engine PRIVATE -fno-trapping-math)
 
