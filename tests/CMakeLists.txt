@@ -72,6 +72,13 @@ add_executable(test_dem_engine_alone ${CMAKE_CURRENT_SOURCE_DIR}/dem_engine/test
 target_link_libraries(test_dem_engine_alone PRIVATE tidesurf_dem_engine GTest::gtest GTest::gtest_main)
 gtest_discover_tests(test_dem_engine_alone DISCOVERY_TIMEOUT 120)
 
+# The contact law's loop compiled to vector code on an AVX2 machine (tests/build_checks: it ran
+# scalar unnoticed on 12-21); skipped without AVX2 or -march=native.
+add_test(NAME contact_law_vectorised
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/build_checks/check_contact_law_vectorised.sh
+                 $<TARGET_FILE:tidesurf_dem_engine> ${TIDESURF_NATIVE})
+set_tests_properties(contact_law_vectorised PROPERTIES SKIP_RETURN_CODE 77)
+
 # Checks of examples/, the Python module and the installed package (shell and Python drivers).
 add_subdirectory(ecosystem)
 
