@@ -19,6 +19,7 @@
 #include "components/output/vtk_surface_writer.hpp"
 #include "components/resurfacing/adaptive_sampling.hpp"
 #include "components/resurfacing/response_table.hpp"
+#include "components/resurfacing/spot_checks.hpp"
 #include "components/resurfacing/study_cost.hpp"
 #include "components/resurfacing/surface_arrays.hpp"
 #include "framework/angles.hpp"
@@ -345,6 +346,94 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
   return run;
 }
 
+/// study.resurfacing's spot_checks: a few of the table's patches, from its most active bins,
+/// rerun live in DIR/response/spot_checks/ (removed first: never read back) and set beside
+/// the table's result for the same patch and its bin (spot_checks.hpp). Returns the console lines.
+std::vector<std::string> spot_check_stage(const std::string& root, const std::vector<StudyCase>& cases,
+                                          const TableRun& run, const Parameters& params, const RunContext& ctx,
+                                          const std::function<void(const std::string&)>& log) {
+  const auto wanted = static_cast<std::size_t>(params.integer("spot_checks"));
+  if (wanted == 0) return {};
+  const std::string base = root + "/response/spot_checks";
+  const StudySettings set = settings_of(params);
+  std::vector<SpotCheck> checks;
+  std::vector<PatchUnitSpec> specs;
+  std::vector<FacetHistory> histories;
+  std::vector<std::string> keys;
+  std::vector<std::size_t> live;  // the checks that run
+  for (std::size_t k : spot_check_patches(run.table, wanted)) {
+    SpotCheck c;
+    c.patch = run.table.patches[k];
+    c.bin = run.table.bins.bins[response_bin(run.table.bins, c.patch)];
+    const auto it = std::find_if(cases.begin(), cases.end(), [&](const StudyCase& sc) { return sc.name == c.patch.orientation; });
+    if (it == cases.end()) {
+      c.why_not = "its orientation '" + c.patch.orientation + "' is not among this run's";
+    } else {
+      const Tape tape = Tape::read(it->dir + "/" + kTapeFile);
+      if (c.patch.facet >= tape.facet_count()) {
+        c.why_not = "facet " + std::to_string(c.patch.facet) + " is beyond this run's " +
+                    std::to_string(tape.facet_count()) + " facets";
+      } else {
+        PatchUnitSpec spec = study_unit_spec(params, root + "/response", it->name, c.patch.facet,
+                                             c.patch.initial_slope_deg, c.patch.slope_variation_deg);
+        spec.out_dir = base + "/" + it->name;
+        histories.push_back(tape.facet_history(c.patch.facet));
+        keys.push_back(unit_key(spec, histories.back()));
+        c.same_inputs = keys.back() == c.patch.unit_key;
+        if (ctx.rank == 0) fs::remove_all(patch_dir(spec.out_dir, spec.facet));
+        specs.push_back(spec);
+        live.push_back(checks.size());
+      }
+    }
+    checks.push_back(c);
+  }
+  if (ctx.barrier) ctx.barrier();
+  if (!live.empty()) {
+    log("spot checks: " + std::to_string(live.size()) + " of the table's patches rerun live from its most active bins");
+    dem::PatchProtocol protocol = specs.front().protocol;
+    WorkUnitsOptions wo;
+    wo.label = "spot checks";
+    wo.threads = set.threads;
+    wo.rank = ctx.rank, wo.ranks = ctx.ranks;
+    wo.barrier = ctx.barrier;
+    wo.quiet = ctx.quiet;
+    wo.before_first = [&](const std::function<void(const std::string&)>& progress) {
+      dem::ensure_bed(protocol, base, nullptr, log, progress);
+    };
+    const WorkUnitsReport rep = run_work_units(
+        live.size(), [](std::size_t) { return false; },
+        [&](std::size_t i) {
+          dem::PatchCallbacks cb;
+          const std::string name = "spot check " + checks[live[i]].patch.orientation + "/" + std::to_string(specs[i].facet);
+          if (!ctx.quiet) cb.progress = dem::progress_every(10.0, name, log);
+          run_patch_unit(specs[i], histories[i], cb);
+        },
+        [&](std::size_t i) { return "spot check " + checks[live[i]].patch.orientation + "/" + std::to_string(specs[i].facet); },
+        wo);
+    if (!rep.errors.empty())
+      throw RunError("study: " + std::to_string(rep.errors.size()) + " spot checks failed. First: " + rep.errors.front());
+    for (std::size_t i = 0; i < live.size(); ++i) {
+      PatchUnitResult res;
+      if (!read_patch_result(specs[i].out_dir, specs[i].facet, keys[i], &res))
+        throw RunError("study: spot check " + patch_dir(specs[i].out_dir, specs[i].facet) + " has no result");
+      SpotCheck& c = checks[live[i]];
+      c.ran = true;
+      c.live_moved = res.moved;
+      c.live_resurfaced_pct = res.resurfaced_pct;
+      c.live_wall_s = res.wall_s;
+    }
+  }
+  std::vector<std::string> lines;
+  if (checks.empty())
+    lines.push_back("spot checks: none (the table has no patch with a finite result)");
+  for (const auto& c : checks) lines.push_back(spot_check_line(c));
+  if (ctx.rank == 0) {
+    fs::create_directories(base);
+    write_file_atomic(base + "/spot_checks.csv", spot_checks_csv(checks));
+  }
+  return lines;
+}
+
 /// One orientation mapped onto the table.
 struct OrientationMap {
   ResurfacingSummary summary;
@@ -482,7 +571,9 @@ ComponentInfo ResurfacingStudy::info() {
       "surface.vtp arrays expected_resurfacing_pct and expected_resurfacing_se_pct (a sweep's cases; a single run "
       "publishes surface.expected_resurfacing for output.vtk_surface and writes resurfacing_map.csv), "
       "resurfacing_map.png; across a sweep's orientations DIR/orientations.csv/png and DIR/surface.vtp with "
-      "probability_ge3_pct and mean_expected_resurfacing_pct per facet (DIR/resurfacing_probability.png).";
+      "probability_ge3_pct and mean_expected_resurfacing_pct per facet (DIR/resurfacing_probability.png). (3) With "
+      "`spot_checks`, a few of the table's patches from its most active bins are rerun live and printed beside the "
+      "table's result for the same patch and their bin's mean (DIR/response/spot_checks/).";
   auto& p = i.parameters;
   p.integer("patches", "655", "Patch budget of the response table (the seed study used 655).").range(1, 1e6);
   p.integer("selection_seed", "1", "Seed of the patch draw (and of the bootstrap).").at_least(0);
@@ -500,6 +591,11 @@ ComponentInfo ResurfacingStudy::info() {
          "recomputed, so a table can be built across sessions (data/response/apophis_2029). A store belongs to one "
          "set of DEM parameters (its store.json); another is refused.")
       .optional_value();
+  p.integer("spot_checks", "0", "After the table (computed, found, named or read from the patch store), rerun this many "
+            "of its patches live, one from each of the bins with the highest mean, and "
+            "print each beside the table's result for the same patch and the bin's mean and standard error "
+            "(DIR/response/spot_checks/spot_checks.csv). The same inputs give the same bits, so a difference means "
+            "another engine or machine arithmetic.").range(0, 20);
   declare_patch_parameters(p);
   i.inputs = {
       Port::reads(channels::body_model, "Facet areas and normals"),
@@ -599,6 +695,7 @@ void ResurfacingStudy::finalize() {
   for (std::size_t i = 0; i < n; ++i) cls[i] = m.summary.facet_class[i];
   class_signal_->set(cls);
   summary_lines_ = m.lines;
+  for (auto& line : spot_check_stage(shared, {c}, run, params_, ctx_, log)) summary_lines_.push_back(std::move(line));
   summary_lines_.push_back("wrote " + shared + "/summary.json, resurfacing_map.png and " + run.table.dir +
                            "/ (patches.csv, bins.csv, response.json)");
   // The names of summary.json (global_expected_resurfacing_pct and its _95 interval).
@@ -631,6 +728,9 @@ void ResurfacingStudy::after_sweep(const SweepOutcome& o) {
       for (const auto& line : maps.back().lines) std::cout << line << "\n";
   }
   across_stage(o.root, cases, maps, set, ctx);
+  const std::vector<std::string> spot = spot_check_stage(o.root, cases, run, *o.params, ctx, log);
+  if (ctx.rank == 0 && !ctx.quiet)
+    for (const auto& line : spot) std::cout << "study: " << line << "\n";
   if (ctx.rank == 0 && !ctx.quiet)
     std::cout << "study: wrote " << o.root << "/response/, per orientation summary.json, surface.vtp, resurfacing_map.png; "
               << o.root << "/orientations.csv, orientations.png, surface.vtp, resurfacing_probability.png\n";

@@ -258,3 +258,40 @@ TEST(Study, PatchStoreKeepsFinishedPatchesForARunInAnotherFolder) {
   EXPECT_THAT(r.output, HasSubstr("mu_s (table"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/third/response/units"));
 }
+
+TEST(Study, SpotChecksRerunPatchesOfTheMostActiveBinsLiveAndMatchTheStoredResults) {
+  // Issue 16 item 4: a table read from the patch store is set beside live reruns of a few of
+  // its patches (spot_checks). Same inputs, same engine: the same bits.
+  const std::string dir = temp_dir("study_spot");
+  const std::string scenario =
+      write(dir + "/spot.yaml", study_yaml(dir, "    patches: 4\n    patch_store: " + dir + "/store\n", true));
+  Result r = run("run " + scenario + " --out " + dir + "/first");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, Not(HasSubstr("spot check")));  // off by default
+  r = run("run " + scenario + " --out " + dir + "/second --set components.study.spot_checks=2");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("4 patches, 0 computed in this run"));  // the table from the store
+  EXPECT_THAT(r.output, HasSubstr("spot checks: 2 of the table's patches rerun live from its most active bins"));
+  const std::string csv = read(dir + "/second/response/spot_checks/spot_checks.csv");
+  std::istringstream rows(csv);
+  std::string line;
+  std::getline(rows, line);  // header
+  int checks = 0;
+  double first_pct = -1;
+  while (std::getline(rows, line)) {
+    ++checks;
+    EXPECT_THAT(line, ::testing::EndsWith(",same")) << line;
+    std::vector<std::string> f;
+    std::stringstream ss(line);
+    for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+    ASSERT_EQ(f.size(), 17u) << line;
+    if (checks == 1) first_pct = std::stod(f[12]);
+    EXPECT_EQ(f[12], f[14]) << "table and live resurfaced % differ: " << line;
+    EXPECT_EQ(f[11], f[13]) << "table and live moved counts differ: " << line;
+  }
+  EXPECT_EQ(checks, 2) << csv;
+  EXPECT_GT(first_pct, 0) << "the most active bin's patch resurfaced nothing: the equality above shows little";
+  EXPECT_THAT(r.output, HasSubstr(", the same; bin mean"));
+  // Live: each rerun wrote its own unit folder (never read back from the store or the table).
+  EXPECT_TRUE(have_result(dir + "/second/response/spot_checks"));
+}

@@ -1,0 +1,76 @@
+// spot_checks.hpp: which patches of a table a study reruns live, and how they are reported.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "components/resurfacing/spot_checks.hpp"
+
+using namespace tidesurf;
+using ::testing::HasSubstr;
+
+namespace {
+
+ResponsePatch patch(const char* orientation, std::size_t facet, double slope, double variation, double pct, long moved) {
+  ResponsePatch p;
+  p.orientation = orientation;
+  p.facet = facet;
+  p.initial_slope_deg = slope;
+  p.slope_variation_deg = variation;
+  p.resurfaced_pct = pct;
+  p.moved = moved;
+  return p;
+}
+
+ResponseTable table_of(const std::vector<ResponsePatch>& patches) {
+  ResponseTable t;
+  t.patches = patches;
+  t.bins = bin_response(patches, BinEdges::study());
+  return t;
+}
+
+}  // namespace
+
+TEST(SpotChecks, OnePatchFromEachOfTheMostActiveBinsTheOneNearestItsMean) {
+  // Bin A (32 deg, +0.7 deg): 2, 5, 9 % (mean 5.33: the 5 % patch); bin B (27 deg, +1.2 deg): 1, 3 %
+  // (mean 2: both 1 away, the first); bin C (12 deg, -0.3 deg): 0 %; a patch beyond the grid
+  // (slope 40 deg) is clamped into the top slope row, its own bin D at 0.5 %.
+  const ResponseTable t = table_of({patch("x", 10, 32, 0.7, 2, 4), patch("y", 11, 33, 0.8, 5, 9),
+                                    patch("z", 12, 31, 0.6, 9, 20), patch("x", 20, 27, 1.2, 1, 2),
+                                    patch("x", 21, 28, 1.3, 3, 6), patch("y", 30, 12, -0.3, 0, 0),
+                                    patch("z", 40, 40, 0.1, 0.5, 1)});
+  EXPECT_EQ(spot_check_patches(t, 2), (std::vector<std::size_t>{1, 3}));
+  EXPECT_EQ(spot_check_patches(t, 3), (std::vector<std::size_t>{1, 3, 6}));
+  EXPECT_EQ(spot_check_patches(t, 10).size(), 4u) << "no more checks than bins holding patches";
+  EXPECT_TRUE(spot_check_patches(t, 0).empty());
+  EXPECT_TRUE(spot_check_patches(table_of({}), 2).empty());
+  // The bin reported beside patch 6 is the edge bin it was clamped into (30-35 deg).
+  const BinStats& b = t.bins.bins[response_bin(t.bins, t.patches[6])];
+  EXPECT_EQ(b.slope_lo_deg, 30);
+  EXPECT_EQ(b.count, 1u);
+}
+
+TEST(SpotChecks, TheLineAndTheCsvSayWhetherTheLiveRerunGaveTheTablesBits) {
+  SpotCheck c;
+  c.patch = patch("random_3", 1718, 32.04, 0.71, 2.25, 31);
+  c.bin.slope_lo_deg = 30, c.bin.slope_hi_deg = 35, c.bin.dslope_lo_deg = 0.5, c.bin.dslope_hi_deg = 1;
+  c.bin.count = 4, c.bin.mean_pct = 1.9, c.bin.se_pct = 0.61;
+  c.ran = true, c.live_moved = 31, c.live_resurfaced_pct = 2.25, c.live_wall_s = 812;
+  EXPECT_EQ(spot_check_line(c),
+            "spot check random_3/1718 (slope 32.0 deg, variation +0.71 deg; bin 30-35 deg, +0.5..+1 deg): live 2.25 % "
+            "(31 grains moved, 812 s), table 2.25 % (31), the same; bin mean 1.9 +- 0.61 % (standard error, 4 patches)");
+  SpotCheck d = c;
+  d.live_resurfaced_pct = 2.2500000001;
+  EXPECT_THAT(spot_check_line(d), HasSubstr("DIFFERENT from the table's result for the same inputs"));
+  SpotCheck e = c;
+  e.same_inputs = false;
+  EXPECT_THAT(spot_check_line(e), HasSubstr("from other inputs than the table's patch"));
+  SpotCheck n = c;
+  n.ran = false, n.why_not = "its orientation 'q' is not among this run's, for now";
+  EXPECT_THAT(spot_check_line(n), HasSubstr("not rerun: its orientation 'q'"));
+  const std::string csv = spot_checks_csv({c, d, e, n});
+  EXPECT_THAT(csv, HasSubstr("\nrandom_3,1718,32.04,0.71,30,35,0.5,1,4,1.9,0.61,31,2.25,31,2.25,812.0,same\n"));
+  EXPECT_THAT(csv, HasSubstr(",different\n"));
+  EXPECT_THAT(csv, HasSubstr(",other inputs\n"));
+  EXPECT_THAT(csv, HasSubstr(",,,not rerun: its orientation 'q' is not among this run's; for now\n"));
+}
