@@ -93,9 +93,16 @@ void apply_override(void* yaml_root, const std::string& assignment, const Source
   for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
   YAML::Node cur;
   cur.reset(root);
+  // Every level walked, the last one included, must be a map (or empty): a key set inside a
+  // scalar or a list is refused (the last level unchecked was a yaml-cpp BadSubscript that
+  // escaped: found by the scenario fuzz harness, 12-21).
+  auto require_map = [&](size_t i) {
+    if (cur.IsMap() || cur.IsNull()) return;
+    const std::string inside = i == 0 ? "the scenario" : "'" + parts[i - 1] + "'";
+    throw InputError(where, "'" + parts[i] + "' cannot be set inside " + inside + ", which is not a map");
+  };
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
-    if (!cur.IsMap() && !cur.IsNull())
-      throw InputError(where, "'" + parts[i] + "' cannot be set inside a non-map value");
+    require_map(i);
     YAML::Node next = cur[parts[i]];
     if (!next.IsDefined() || next.IsNull()) {
       cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
@@ -103,6 +110,7 @@ void apply_override(void* yaml_root, const std::string& assignment, const Source
     }
     cur.reset(next);
   }
+  require_map(parts.size() - 1);
   YAML::Node parsed;
   // The value is checked like a file before anything walks it: an alias bomb or a
   // self-referencing alias (&a [*a]) must be refused, not expanded.
@@ -140,11 +148,27 @@ std::unique_ptr<Scenario> Scenario::from_text(const std::string& text, const std
     loc.line = 1;
     throw InputError(loc, "a scenario is a YAML map with keys scenario, time, run, components, outputs");
   }
-  for (size_t i = 0; i < options.overrides.size(); ++i)
-    apply_override(&root, options.overrides[i],
-                   i < options.override_origins.size() ? &options.override_origins[i] : nullptr);
+  // A node of a kind nobody checked for (a list where a map belongs) must still be exit 2 at
+  // its place, never a yaml-cpp exception escaping: the net behind the specific checks.
   try {
-    build(*sc, root, file, base_dir, options);
+    for (size_t i = 0; i < options.overrides.size(); ++i)
+      apply_override(&root, options.overrides[i],
+                     i < options.override_origins.size() ? &options.override_origins[i] : nullptr);
+    build_located(*sc, root, file, base_dir, options);
+  } catch (const YAML::Exception& e) {
+    SourceLocation loc;
+    loc.file = file;
+    if (!e.mark.is_null()) loc.line = e.mark.line + 1, loc.column = e.mark.column + 1;
+    throw InputError(loc, "a value of the wrong kind (" + e.msg + "): check that maps, lists and single values are "
+                          "where docs/scenario-reference.md puts them");
+  }
+  return sc;
+}
+
+void Scenario::build_located(Scenario& scenario, const YAML::Node& root, const std::string& file,
+                             const std::string& base_dir, const LoadOptions& options) {
+  try {
+    build(scenario, root, file, base_dir, options);
   } catch (const InputError& e) {
     // A value from an override has no position in the file ("--set"); when the override came
     // from the scenario's own sweep, point at the case's line instead.
@@ -165,7 +189,6 @@ std::unique_ptr<Scenario> Scenario::from_text(const std::string& text, const std
     where.key = e.where().key;
     throw InputError(where, e.message());
   }
-  return sc;
 }
 
 void Scenario::build(Scenario& scenario, const YAML::Node& root_node, const std::string& file,

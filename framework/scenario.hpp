@@ -67,6 +67,9 @@ class Scenario {
  private:
   static void build(Scenario& sc, const YAML::Node& root, const std::string& file, const std::string& base_dir,
                     const LoadOptions& options);
+  /// build(), with an error at an override's value pointed at the sweep case that gave it.
+  static void build_located(Scenario& sc, const YAML::Node& root, const std::string& file,
+                            const std::string& base_dir, const LoadOptions& options);
   void resolve();
   /// Refuse a window of more than run.max_steps sync intervals, or outputs estimated above
   /// run.max_output_mb, before anything runs (validate and run alike).

@@ -149,6 +149,18 @@ TEST(ReliabilityParsing, SweepValuesOfTheWrongKindAreExit2AtTheirLine) {
   }
 }
 
+TEST(ReliabilityParsing, SetInsideAListOrAScalarIsExit2) {
+  // Found by the scenario fuzz harness (12-21): a --set key below a list or a scalar of the
+  // file (here the output's channel list, and the ephemeris type) escaped yaml-cpp as
+  // BadSubscript (terminate).
+  std::string dir = temp_dir("rel_set_inside");
+  std::string s = write(dir + "/s.yaml", kBase);
+  expect_both_refuse(s, "--out " + dir + "/out --set components.out.channels.x=1",
+                     {"--set", "'x' cannot be set inside 'channels', which is not a map"});
+  expect_both_refuse(s, "--out " + dir + "/out --set components.earth.type.a.b=1",
+                     {"--set", "'a' cannot be set inside 'type', which is not a map"});
+}
+
 TEST(ReliabilityParsing, ANulByteInTheFileIsExit2AtItsPlace) {
   // Before: yaml-cpp dropped the NUL, read the sync as 600 s and the run went on with exit 0.
   std::string dir = temp_dir("rel_nul");
