@@ -150,6 +150,12 @@ Quantity parse_quantity(const std::string& text_in) {
   return q;
 }
 
+std::string format_number(const char* printf_format, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, printf_format, v);
+  return buf;
+}
+
 std::string format_quantity(double si, const std::string& unit, int digits) {
   Unit u = parse_unit(unit);
   char buf[64];

@@ -40,6 +40,8 @@ Quantity parse_quantity(const std::string& text);
 
 /// Express an SI value in a unit for display ("38011.5 km"), to `digits` significant digits.
 std::string format_quantity(double si, const std::string& unit, int digits = 10);
+/// One number in a printf format of one double conversion ("%.3g", "%+.2f"), as a string.
+std::string format_number(const char* printf_format, double v);
 
 /// Names of all known units (for help text and error messages).
 std::string known_units();

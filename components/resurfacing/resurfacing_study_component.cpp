@@ -139,6 +139,17 @@ struct PoolEntry {
   double a0 = 0;
 };
 
+/// Units at once on this rank, split over the ranks of the run.
+WorkUnitsOptions units_options(const std::string& label, int threads, const RunContext& ctx) {
+  WorkUnitsOptions wo;
+  wo.label = label;
+  wo.threads = threads;
+  wo.rank = ctx.rank, wo.ranks = ctx.ranks;
+  wo.barrier = ctx.barrier;
+  wo.quiet = ctx.quiet;
+  return wo;
+}
+
 Json dem_json(const std::vector<std::pair<std::string, std::string>>& dem) {
   Json j = Json::object();
   for (const auto& [k, v] : dem) j[k] = v;
@@ -253,12 +264,7 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
     const PatchCost cost = estimate_patch_cost(protocol, h0.t.back() - h0.t.front());
     for (std::size_t b = 0; b < batches.size(); ++b) {
       const auto& batch = batches[b];
-      WorkUnitsOptions wo;
-      wo.label = "study";
-      wo.threads = set.threads;
-      wo.rank = ctx.rank, wo.ranks = ctx.ranks;
-      wo.barrier = ctx.barrier;
-      wo.quiet = ctx.quiet;
+      WorkUnitsOptions wo = units_options("study", set.threads, ctx);
       // The time left before a unit has finished: a unit of the second batch reuses a tilted bed.
       wo.unit_seconds = batches.size() > 1 && b == 1 ? cost.encounter_core_s() : cost.patch_core_s();
       wo.before_first = [&](const std::function<void(const std::string&)>& progress) {
@@ -391,12 +397,7 @@ std::vector<std::string> spot_check_stage(const std::string& root, const std::ve
   if (!live.empty()) {
     log("spot checks: " + std::to_string(live.size()) + " of the table's patches rerun live from its most active bins");
     dem::PatchProtocol protocol = specs.front().protocol;
-    WorkUnitsOptions wo;
-    wo.label = "spot checks";
-    wo.threads = set.threads;
-    wo.rank = ctx.rank, wo.ranks = ctx.ranks;
-    wo.barrier = ctx.barrier;
-    wo.quiet = ctx.quiet;
+    WorkUnitsOptions wo = units_options("spot checks", set.threads, ctx);
     wo.before_first = [&](const std::function<void(const std::string&)>& progress) {
       dem::ensure_bed(protocol, base, nullptr, log, progress);
     };

@@ -5,15 +5,13 @@
 #include <cstdio>
 #include <numeric>
 
+#include "framework/units.hpp"
+
 namespace tidesurf {
 
 namespace {
 
-std::string fmt(const char* f, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, f, v);
-  return b;
-}
+std::string fmt(const char* f, double v) { return format_number(f, v); }
 
 }  // namespace
 

@@ -6,6 +6,7 @@
 
 #include "components/dem/patch/bed_builder.hpp"
 #include "framework/math.hpp"
+#include "framework/units.hpp"
 
 namespace tidesurf {
 
@@ -19,11 +20,7 @@ StageSteps stage(const std::string& name, double t, double dt) { return {name, t
 // A building stage runs in 0.25 s chunks until at rest after its minimum time, or its limit.
 double chunked(double t) { return std::max(0.25, std::ceil(t / 0.25 - 1e-9) * 0.25); }
 
-std::string fmt(const char* format, double v) {
-  char b[64];
-  std::snprintf(b, sizeof b, format, v);
-  return b;
-}
+std::string fmt(const char* f, double v) { return format_number(f, v); }
 
 // "1.2e+08" -> "1.2e8"
 std::string sci(double v) {

@@ -8,15 +8,12 @@
 #include "components/spin/attitude.hpp"
 #include "components/spin/initial_spin.hpp"
 #include "components/spin/step_rule.hpp"
+#include "framework/units.hpp"
 
 namespace tidesurf {
 
 namespace {
-std::string fmt(const char* f, double v) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, f, v);
-  return buf;
-}
+std::string fmt(const char* f, double v) { return format_number(f, v); }
 const char* axis_name(const EncounterAxis& a) {
   static const char* names[2][3] = {{"-x", "-y", "-z"}, {"+x", "+y", "+z"}};
   return names[a.sign > 0 ? 1 : 0][a.axis];

@@ -1,6 +1,7 @@
 // The study through the command line, at a tiny size (same code paths as the full study): one
 // response table for three orientations, reused by a second scenario and refused by one of
-// other DEM parameters; the threaded run and `mpirun -np 2` agree; a killed study resumes.
+// other DEM parameters; the threaded run and `mpirun -np 2` agree; a killed study resumes; a
+// table from the patch store with live spot checks.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -257,22 +258,15 @@ TEST(Study, PatchStoreKeepsFinishedPatchesForARunInAnotherFolder) {
   EXPECT_THAT(r.output, HasSubstr("patch_store"));
   EXPECT_THAT(r.output, HasSubstr("mu_s (table"));
   EXPECT_FALSE(std::filesystem::exists(dir + "/third/response/units"));
-}
 
-TEST(Study, SpotChecksRerunPatchesOfTheMostActiveBinsLiveAndMatchTheStoredResults) {
-  // Issue 16 item 4: a table read from the patch store is set beside live reruns of a few of
-  // its patches (spot_checks). Same inputs, same engine: the same bits.
-  const std::string dir = temp_dir("study_spot");
-  const std::string scenario =
-      write(dir + "/spot.yaml", study_yaml(dir, "    patches: 4\n    patch_store: " + dir + "/store\n", true));
-  Result r = run("run " + scenario + " --out " + dir + "/first");
+  // Spot checks (issue 16 item 4): the table read from the store, two of its patches from its
+  // most active bins rerun live beside it. Same inputs, same engine: the same bits.
+  r = run("run " + scenario + " --out " + dir + "/fourth --set components.study.spot_checks=2");
   ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, Not(HasSubstr("spot check")));  // off by default
-  r = run("run " + scenario + " --out " + dir + "/second --set components.study.spot_checks=2");
-  ASSERT_EQ(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("4 patches, 0 computed in this run"));  // the table from the store
+  EXPECT_THAT(r.output, HasSubstr("3 patches, 0 computed in this run"));
   EXPECT_THAT(r.output, HasSubstr("spot checks: 2 of the table's patches rerun live from its most active bins"));
-  const std::string csv = read(dir + "/second/response/spot_checks/spot_checks.csv");
+  EXPECT_THAT(r.output, HasSubstr(", the same; bin mean"));
+  const std::string csv = read(dir + "/fourth/response/spot_checks/spot_checks.csv");
   std::istringstream rows(csv);
   std::string line;
   std::getline(rows, line);  // header
@@ -291,7 +285,7 @@ TEST(Study, SpotChecksRerunPatchesOfTheMostActiveBinsLiveAndMatchTheStoredResult
   }
   EXPECT_EQ(checks, 2) << csv;
   EXPECT_GT(first_pct, 0) << "the most active bin's patch resurfaced nothing: the equality above shows little";
-  EXPECT_THAT(r.output, HasSubstr(", the same; bin mean"));
   // Live: each rerun wrote its own unit folder (never read back from the store or the table).
-  EXPECT_TRUE(have_result(dir + "/second/response/spot_checks"));
+  EXPECT_TRUE(have_result(dir + "/fourth/response/spot_checks"));
 }
+
