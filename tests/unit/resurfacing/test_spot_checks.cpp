@@ -12,14 +12,7 @@ using ::testing::HasSubstr;
 namespace {
 
 ResponsePatch patch(const char* orientation, std::size_t facet, double slope, double variation, double pct, long moved) {
-  ResponsePatch p;
-  p.orientation = orientation;
-  p.facet = facet;
-  p.initial_slope_deg = slope;
-  p.slope_variation_deg = variation;
-  p.resurfaced_pct = pct;
-  p.moved = moved;
-  return p;
+  return ResponsePatch{orientation, facet, slope, variation, /*a0_mps2=*/0.0, moved, pct};
 }
 
 ResponseTable table_of(const std::vector<ResponsePatch>& patches) {
