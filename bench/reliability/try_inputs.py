@@ -138,7 +138,8 @@ def cases():
         sets, body_lines = [], []
         for line in text.split(b"\n"):
             if line.startswith(b"--set ") and not body_lines:
-                sets.append(line[6:].decode("utf-8", "replace"))
+                # A command line cannot carry a NUL byte (the harness's --set lines can): dropped.
+                sets.append(line[6:].decode("utf-8", "replace").replace("\x00", ""))
             else:
                 body_lines.append(line)
         args = "validate s.yaml" + "".join(" --set " + shq(s) for s in sets)
@@ -158,6 +159,8 @@ def cases():
         ("'components.earth.v_inf=nan km/s'", "2", "NaN"),
         ("'components.earth.v_inf=inf km/s'", "2", "infinite"),
         ("'components.earth.v_inf=1e400 km/s'", "2", "overflowing number"),
+        ("'components.out.channels.x=1'", "2", "a key below a list (fuzz 12-21)"),
+        ("'components.earth.type.a.b=1'", "2", "a key below a scalar (fuzz 12-21)"),
         ("components.earth.nokey=1", "2", "unknown key"),
         ("components.nothing.type=x", "2", "unknown component"),
         ("components.earth.v_inf.x=1", "2", "key below a scalar"),
@@ -288,6 +291,9 @@ def cases():
     add(s, "duplicate case names", "2", "validate s.yaml", {"s.yaml": sweep("  cases:\n    a: {time.sync: 600 s}\n    a: {time.sync: 300 s}\n")})
     add(s, "case name ../x (a hidden folder before)", "2", "validate s.yaml", {"s.yaml": sweep("  cases:\n    ../x: {time.sync: 600 s}\n")})
     add(s, "case with a 10 MB stop", "2", "validate s.yaml", {"s.yaml": sweep("  cases:\n    a: {time.stop: 1e18 h}\n")})
+    add(s, "range count not a number (fuzz 12-21)", "2", "validate s.yaml", {"s.yaml": sweep("  key: run.threads\n  range: {from: 0, count: sweep3}\n")})
+    add(s, "range from at LONG_MAX", "2", "validate s.yaml", {"s.yaml": sweep("  key: run.threads\n  range: {from: 9223372036854775807, count: 3}\n")})
+    add(s, "sweep key a list", "2", "validate s.yaml", {"s.yaml": sweep("  key: [run.threads]\n  values: [1, 2]\n")})
 
     # -- outputs and run folders ----------------------------------------------------------------
     w = "outputs"
