@@ -5,7 +5,8 @@
 # tilt, 2 h settle, 6 h encounter) and no shortcut. A budget of 120 patches (the pilot takes
 # two per bin with facets, the rest goes where the spread is largest); raising `patches` later
 # keeps every patch already computed (the draw is nested).
-# One patch is ~6 M steps of 7141 grains, ~50 min on one core here (docs/performance.md), so the
+# One patch is ~6 M steps of 7141 grains: ~50 min of one core on the host of 12-18, ~2.3 h
+# estimated on the present host (`tidesurf validate`, docs/performance.md), so the
 # table takes days on 2 cores and runs across sessions: every finished patch's result.json and
 # moved.csv go to data/response/apophis_2029/<orientation>/patch_<facet>/ (patch_store, committed),
 # and a rerun, in any session, computes only what is not there.

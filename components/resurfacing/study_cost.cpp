@@ -188,7 +188,7 @@ std::vector<std::string> table_cost_lines(const TableCost& t, const std::vector<
                 sci(p.patch_steps()) + " steps = " + sci(p.patch_steps() * n) + " particle-steps");
   out.push_back("  rate: " + fmt("%.3g", p.rate.particle_steps_per_s(n) / 1e6) + " M particle-steps/s per core at " +
                 std::to_string(p.particles) + " grains (model: " + fmt("%.3g", p.rate.particle_step_s * 1e9) +
-                " ns per particle-step, the 7141-grain bed's 15.1-16.2 M/s on one thread, plus " +
+                " ns per particle-step, the 7141-grain bed's 4.6-6.3 M/s on one thread of this host (12-21), plus " +
                 fmt("%.2g", p.rate.step_s * 1e6) + " us per step, from the 300-grain patch; docs/performance.md)");
   out.push_back("  per patch: " + duration(p.patch_core_s()) + " of one core (tilt and settle " +
                 duration(p.prepare_core_s()) + ", encounter " + duration(p.encounter_core_s()) + ")");

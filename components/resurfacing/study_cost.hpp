@@ -21,13 +21,15 @@
 
 namespace tidesurf {
 
-/// The engine's cost of a step on one core. Defaults measured (docs/performance.md "DEM engine
-/// against LAMMPS" and "One DEM patch"): the full-size poured bed (7141 grains) runs at
-/// 15.1-16.2 M particle-steps/s on one thread; the 300-grain patch of apophis_patch.yaml took
-/// 120 s of CPU for 5.03e6 steps (12.6 M particle-steps/s), which leaves ~4.5 us per step that
-/// does not scale with the grains (the protocol's records, the neighbour-list checks, ...).
+/// The engine's cost of a step on one core. Defaults measured (docs/performance.md "After the
+/// fix of the vectorised law" and "One DEM patch"): the full-size poured bed (7141 grains) runs
+/// at 4.6-6.3 M particle-steps/s on one thread of the project machine's present host (Zen 3,
+/// 12-21; 15.1-16.2 M on the host of 12-14, where this estimate was checked against real
+/// patches); the 300-grain patch of apophis_patch.yaml took 120 s of CPU for 5.03e6 steps on
+/// the host of 12-14, which left ~4.5 us per step that does not scale with the grains (the
+/// protocol's records, the neighbour-list checks, ...), kept as measured there.
 struct EngineRate {
-  double particle_step_s = 1.0 / 15.5e6;  ///< s of one core per particle-step
+  double particle_step_s = 1.0 / 5.2e6;  ///< s of one core per particle-step
   double step_s = 4.5e-6;                 ///< s of one core per step, whatever the size
   /// Core-seconds of `steps` steps of a bed of `particles` grains.
   double seconds(double particles, double steps) const { return steps * (step_s + particles * particle_step_s); }
