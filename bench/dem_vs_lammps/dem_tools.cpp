@@ -100,7 +100,12 @@ int main(int argc, char** argv) {
   const std::string cmd = argv[1];
   DemSystem s = DemSystem::load(argv[2]);
   const char* side = std::getenv("DEM_TOOLS_SIDEWAYS");
-  const double ax = side ? std::atof(side) : 0.0;
+  char* end = nullptr;
+  const double ax = side ? std::strtod(side, &end) : 0.0;
+  if (side && (end == side || *end != '\0' || !std::isfinite(ax))) {
+    std::fprintf(stderr, "dem_tools: DEM_TOOLS_SIDEWAYS='%s' is not a number (m/s^2, e.g. 2e-4)\n", side);
+    return 2;
+  }
   s.set_acceleration([ax](double) { return Vec3(ax, 0, -1e-4); });
   if (cmd == "export") {
     const Particles& p = s.particles();

@@ -17,11 +17,10 @@ are named (they compare little). Beside it, the paired t statistic of the per-se
 (mean over its standard error): a shift the same on every seed shows there even when the
 beds' spread is wider than it."""
 import csv
+import io
 import math
 import sys
 from collections import OrderedDict
-
-import io
 
 
 def option(name):

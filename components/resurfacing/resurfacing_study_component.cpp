@@ -365,8 +365,9 @@ std::vector<std::string> spot_check_stage(const std::string& root, const std::ve
   std::vector<SpotCheck> checks;
   std::vector<PatchUnitSpec> specs;
   std::vector<FacetHistory> histories;
-  std::vector<std::string> keys;
+  std::vector<std::string> keys, names;
   std::vector<std::size_t> live;  // the checks that run
+  std::map<std::string, Tape> tapes;  // each orientation's drive, read once
   for (std::size_t k : spot_check_patches(run.table, wanted)) {
     SpotCheck c;
     c.patch = run.table.patches[k];
@@ -375,7 +376,9 @@ std::vector<std::string> spot_check_stage(const std::string& root, const std::ve
     if (it == cases.end()) {
       c.why_not = "its orientation '" + c.patch.orientation + "' is not among this run's";
     } else {
-      const Tape tape = Tape::read(it->dir + "/" + kTapeFile);
+      auto t = tapes.find(it->name);
+      if (t == tapes.end()) t = tapes.emplace(it->name, Tape::read(it->dir + "/" + kTapeFile)).first;
+      const Tape& tape = t->second;
       if (c.patch.facet >= tape.facet_count()) {
         c.why_not = "facet " + std::to_string(c.patch.facet) + " is beyond this run's " +
                     std::to_string(tape.facet_count()) + " facets";
@@ -388,6 +391,7 @@ std::vector<std::string> spot_check_stage(const std::string& root, const std::ve
         c.same_inputs = keys.back() == c.patch.unit_key;
         if (ctx.rank == 0) fs::remove_all(patch_dir(spec.out_dir, spec.facet));
         specs.push_back(spec);
+        names.push_back("spot check " + it->name + "/" + std::to_string(spec.facet));
         live.push_back(checks.size());
       }
     }
@@ -405,12 +409,10 @@ std::vector<std::string> spot_check_stage(const std::string& root, const std::ve
         live.size(), [](std::size_t) { return false; },
         [&](std::size_t i) {
           dem::PatchCallbacks cb;
-          const std::string name = "spot check " + checks[live[i]].patch.orientation + "/" + std::to_string(specs[i].facet);
-          if (!ctx.quiet) cb.progress = dem::progress_every(10.0, name, log);
+          if (!ctx.quiet) cb.progress = dem::progress_every(10.0, names[i], log);
           run_patch_unit(specs[i], histories[i], cb);
         },
-        [&](std::size_t i) { return "spot check " + checks[live[i]].patch.orientation + "/" + std::to_string(specs[i].facet); },
-        wo);
+        [&](std::size_t i) { return names[i]; }, wo);
     if (!rep.errors.empty())
       throw RunError("study: " + std::to_string(rep.errors.size()) + " spot checks failed. First: " + rep.errors.front());
     for (std::size_t i = 0; i < live.size(); ++i) {
