@@ -164,9 +164,11 @@ int main(int argc, char** argv) {
     s.step(steps);
     const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     std::printf("tidesurf threads=%s order=%s contact=%s steps=%ld wall=%.4f s rate=%.4g particle-steps/s "
-                "contacts=%zu state=%016llx\n",
+                "contacts=%zu floor=%ld state=%016llx\n",
                 argv[4], sorted ? "sorted" : "as-is", cmd == "run-seed" ? "seed_table" : "constant", steps, sec,
                 static_cast<double>(s.size()) * steps / sec, s.contacts().touching_count(),
+                static_cast<long>(std::count(s.contacts().floor_touch.begin(),
+                                             s.contacts().floor_touch.end(), 1)),
                 static_cast<unsigned long long>(state_hash(s)));
     return 0;
   }
