@@ -257,6 +257,12 @@ SourceLocation location_of(const YAML::Node& node, const std::string& file, cons
 
 namespace {
 
+/// "a length", "an angle": the article for a dimension's name in a message.
+std::string article(const std::string& noun) {
+  const bool vowel = !noun.empty() && std::string("aeiou").find(noun[0]) != std::string::npos;
+  return (vowel ? "an " : "a ") + noun;
+}
+
 struct Context {
   const std::string& file;
   const std::string& base_dir;
@@ -284,11 +290,11 @@ double parse_real(const std::string& text, const ParamSpec& spec, const SourceLo
   }
   Unit expected = parse_unit(spec.unit);
   if (!q.had_unit && !expected.dim.dimensionless())
-    throw InputError(where, "'" + text + "' has no unit; " + spec.key + " is a " + expected.dim.str() +
+    throw InputError(where, "'" + text + "' has no unit; " + spec.key + " is " + article(expected.dim.str()) +
                                 ", e.g. '" + text + " " + spec.unit + "'");
   if (q.had_unit && q.dim != expected.dim)
-    throw InputError(where, "'" + text + "' is a " + q.dim.str() + " but " + spec.key + " needs a " +
-                                expected.dim.str() + " (e.g. in " + spec.unit + ")");
+    throw InputError(where, "'" + text + "' is " + article(q.dim.str()) + " but " + spec.key + " needs " +
+                                article(expected.dim.str()) + " (e.g. in " + spec.unit + ")");
   // A bare number for a dimensionless parameter is taken as is; so is "1".
   check_range(q.si, spec, where, "'" + text + "'");
   return q.si;

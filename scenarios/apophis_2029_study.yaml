@@ -7,11 +7,11 @@
 # of 7141 grains (pilot 197, then 458), 1 base bed and 655 tilted beds (tilt_reuse 0: each patch
 # tilts its own); 4 h tilt + 2 h settle + 6 h encounter, the default patch's contact (the seed's,
 # contact_law: seed_table, dt 7.23e-3 s). PROJECTED from the engine's measured per-core rate
-# (15.4 M particle-steps/s at 7141 grains): 5.97e6 steps = 46 min a patch, 506 core-hours,
-# 2.3 h of wall on 256 ranks. MEASURED on one full-size patch of this protocol (the Apophis table,
-# data/response/apophis_2029/random_5/patch_2002, 12-18): 6.76e6 steps (5.97e6 estimated)
-# in 4144 s = 69 min of one core beside another patch; on a host without AVX-512
-# (3.9 M particle-steps/s, 12-20) a patch takes ~3 h. With contact_law: constant_stiffness at
+# on the present host (192 ns per particle-step, 12-21): 5.97e6 steps = 2.29 h a patch,
+# 1,497 core-hours, 27.7 h of wall on 64 cores (--ranks 64), 7.1 h on 256 ranks. MEASURED on one
+# full-size patch of this protocol (the Apophis table,
+# data/response/apophis_2029/random_5/patch_2002, on the faster host of 12-18): 6.76e6 steps
+# (5.97e6 estimated) in 4144 s = 69 min of one core beside another patch. With contact_law: constant_stiffness at
 # 0.02 m/s (dt 4.29e-4 s) a patch is 1.01e8 steps = 13.0 core-hours, 8,528 for the table.
 # MEASURED: the estimate's steps and rate on 4 real seed_table patches of 1785 grains (4 m box,
 # bench/study_cost/four_patches.yaml): 117-122 s of CPU each against 131 s estimated, the steps

@@ -114,6 +114,8 @@ TEST(ScenarioGraph, ValuesNeedUnitsOfTheRightDimension) {
               HasSubstr("key 'components.src.slope': '3' has no unit; slope is a length/time, e.g. '3 m/s'"));
   EXPECT_THAT(error_of(replace(kChain, "slope: 3 m/s", "slope: 3 kg")),
               HasSubstr("'3 kg' is a mass but slope needs a length/time (e.g. in m/s)"));
+  EXPECT_THAT(error_of(replace(kChain, "slope: 3 m/s", "slope: 3 deg")),
+              HasSubstr("'3 deg' is an angle but slope needs a length/time (e.g. in m/s)"));
   EXPECT_THAT(error_of(replace(kChain, "slope: 3 m/s", "slope: -3 m/s")),
               HasSubstr("value '-3 m/s' is out of range; valid: [0, inf) m/s"));
   EXPECT_THAT(error_of(replace(kChain, "slope: 3 m/s", "mode: stp")),
