@@ -18,8 +18,9 @@ inline dem::ActiveSet sleeping(double rest, double wake, double speed = 1e-7) {
   a.check_interval = 10;
   return a;
 }
-/// "coarse": 5e-4 / 2e-3 |g| (the drive wakes a grain after 0.11 deg of change).
-inline dem::ActiveSet sleeping_coarse() { return sleeping(5e-4, 2e-3); }
+/// "coarse": 5e-4 / 2e-3 |g| (the drive wakes a grain after 0.11 deg of change), the thresholds
+/// that became dem.patch's default (dem::validated_active_set).
+inline dem::ActiveSet sleeping_coarse() { return dem::validated_active_set(); }
 /// "fine": five times finer, 1e-4 / 4e-4 |g| (0.023 deg).
 inline dem::ActiveSet sleeping_fine() { return sleeping(1e-4, 4e-4); }
 

@@ -46,6 +46,7 @@ components:
     unit_threads: 1
     contact_law: seed_table
     preparation: poured
+    sleep_speed: 0 m/s   # no active set (dem.patch's default since 12-21): the store holds full computations
     patch_store: ../data/response/apophis_2029
     cache_dir: ../out/bed_cache
   map:

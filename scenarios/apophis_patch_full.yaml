@@ -3,7 +3,8 @@
 # mu_s = 1.0, mu_r = 1.05, mu_t = 1.3, beta = 0.7, bulk density 2.2 g/cm^3, the seed's own
 # contact (contact_law: seed_table, the default: k_n proportional to the reduced mass, which
 # reproduces its Table 1, C_n = C_t in [9.78, 263] kg/s; dt 7.2 ms), 4 h tilt, 2 h settle, then
-# the 6 h encounter; no shortcut (docs/dem.md "The default patch"). 6.0e6 steps (4.3e10
+# the 6 h encounter; the active set its only shortcut (on by default since 12-21, validated near
+# failure: docs/dem.md "The default patch"; sleep_speed: 0 m/s for the full computation). 6.0e6 steps (4.3e10
 # particle-steps): ~46 min of one core at 15.4 M particle-steps/s (a host with AVX-512), ~3 h at
 # the 3.9 M of a host without (docs/performance.md). The stiffer overlap-rule contact at
 # 0.02 m/s (--set components.patch.contact_law=constant_stiffness) takes 1e8 steps, ~13 h.

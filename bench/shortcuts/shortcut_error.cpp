@@ -92,6 +92,7 @@ PatchProtocol reduced_protocol(const std::string& cache) {
   P.checkpoint_minutes = 0.0;
   P.cache_dir = cache;
   P.threads = 1;
+  P.active_set = ActiveSet{};  // the shortcuts here are measured against the full computation
   return P;
 }
 

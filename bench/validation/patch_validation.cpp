@@ -69,6 +69,7 @@ int main(int argc, char** argv) {
   P.checkpoint_minutes = 10.0;
   P.threads = 1;
   P.cache_dir = a.at("cache");
+  P.active_set = ActiveSet{};  // the full computation; the variants below add their shortcut
   double donor_slope = slope;
   if (variant == "tilt_reuse") {
     donor_slope = slope - 0.9;

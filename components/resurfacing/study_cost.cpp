@@ -85,6 +85,7 @@ PatchCost estimate_patch_cost(const dem::PatchProtocol& P, double window_s, cons
   c.settle.steps = steps_over(P.tilt_time + P.settle_time, fin.dt) - c.tilt.steps;
   c.encounter = stage("encounter", window_s, fin.dt);
   c.quiescent_skip = P.quiescent.wake_change > 0;
+  c.active_set = P.active_set.enabled();
 
   if (P.bed.preparation == dem::BedPreparation::poured && !P.bed.stage_gravity.empty()) {
     // build_bed: the first stage with a constant stiffness for the fall from the column top
@@ -216,6 +217,9 @@ std::vector<std::string> table_cost_lines(const TableCost& t, const std::vector<
   out.push_back(std::string("  assumes: every step integrated (") +
                 (p.quiescent_skip ? "the quiescent skip is on and can only shorten the encounter; it is assumed never to engage"
                                   : "the quiescent skip is off") +
+                (p.active_set ? "; the active set is on and is assumed never to put a grain to sleep: near failure it "
+                                "slept 64-67 % of the grain-steps, docs/accuracy-vs-speed.md, so this is an upper bound"
+                              : "") +
                 "), one unit per core at the measured per-core rate, every patch of a batch as long as the others; "
                 "dynamics, maps and figures not counted; finished units and tables found by a rerun are skipped (not "
                 "subtracted)");

@@ -56,6 +56,7 @@ struct PatchCost {
   bool bed_estimated = false;
   std::vector<StageSteps> bed_min, bed_max;
   bool quiescent_skip = false;  ///< configured; the estimate assumes it never engages
+  bool active_set = false;      ///< configured; the estimate assumes no grain ever sleeps
   EngineRate rate;
 
   double prepare_steps() const { return tilt.steps + settle.steps; }

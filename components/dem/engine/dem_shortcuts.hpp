@@ -84,8 +84,9 @@ struct QuiescentSkipState {
 /// grain that failed the rest test at that check (moving, or pushed against it). "At rest" is
 /// the quiescent skip's test per grain: slower than sleep_speed (translation and R|w|) and
 /// |F/m + g| below sleep_acceleration |g|. Checks run every check_interval steps on the step
-/// count, so a resumed run decides the same; the flags are in checkpoints. Off by default; its
-/// error is measured against full runs before it is used (docs/accuracy-vs-speed.md).
+/// count, so a resumed run decides the same; the flags are in checkpoints. Off in the engine by
+/// default; dem.patch runs validated_active_set() unless told otherwise (its error against full
+/// runs: docs/accuracy-vs-speed.md).
 struct ActiveSet {
   double sleep_speed = 0.0;          ///< m/s; 0 = off
   double sleep_acceleration = 1e-3;  ///< fraction of |g|
@@ -94,6 +95,19 @@ struct ActiveSet {
   long check_interval = 10;          ///< steps between checks, >= 1
   bool enabled() const { return sleep_speed > 0; }
 };
+
+/// The thresholds validated near failure (5 bed seeds against the full run, docs/accuracy-vs-
+/// speed.md "Near failure"), dem.patch's default: asleep below 1e-7 m/s and 5e-4 |g| of
+/// imbalance at 5 checks 10 steps apart, woken above 2e-3 |g| (0.11 deg of drive change).
+inline ActiveSet validated_active_set() {
+  ActiveSet a;
+  a.sleep_speed = 1e-7;
+  a.sleep_acceleration = 5e-4;
+  a.wake_acceleration = 2e-3;
+  a.sleep_checks = 5;
+  a.check_interval = 10;
+  return a;
+}
 
 /// Throws DemParamError (naming the ActiveSet field) unless `a` is off or consistent; the one
 /// place its rules are written (set_active_set and the dem.patch parameters both call it).

@@ -94,14 +94,12 @@ void declare_patch_parameters(ParameterSet& p) {
          "surface when the tilt starts (0: off).").at_least(0);
   const dem::ActiveSet& a = P.active_set;
   p.real("sleep_speed", "m/s", text(a.sleep_speed, "m/s"),
-         "Shortcut, NOT validated and off by default: on one near-failure bed (4 m, seed 1, 38.5 deg; no "
-         "bed-to-bed spread measured; contact law 1) it moved 54 grains where the full run moved 8 (31 with 5x "
-         "finer thresholds); in the tilt alone (contact law 2, 5 bed seeds) it moved the failure angle by at most "
-         "1 deg per seed, inside the beds' 0.7-3.8 deg spread (docs/accuracy-vs-speed.md \"Near failure\"). "
-         "The active set: a grain slower than this (translation and "
-         "R|w|) whose net acceleration |F/m + g| is below sleep_acceleration |g| at sleep_checks consecutive checks "
-         "sleeps: held fixed, its contacts kept; it wakes when the drive or an awake neighbour disturbs it "
-         "(0: off; docs/dem.md \"Active set\").")
+         "Shortcut, on by default (0: off, the full computation). The active set: a grain slower than this "
+         "(translation and R|w|) whose net acceleration |F/m + g| is below sleep_acceleration |g| at sleep_checks "
+         "consecutive checks sleeps: held fixed, its contacts kept; it wakes when the drive or an awake neighbour "
+         "disturbs it (docs/dem.md \"Active set\"). Validated near failure (contact law 2, 4 x 4 m beds, 34.5 deg "
+         "+ 3 deg, 5 bed seeds): resurfaced % -0.57 +- 1.46 % from the full runs, inside their bed-to-bed sd of 3.46 %; "
+         "64-67 % of the grain-steps slept (docs/accuracy-vs-speed.md \"Near failure\").")
       .at_least(0);
   p.real("sleep_acceleration", "1", text(a.sleep_acceleration),
          "Active set: a grain at rest needs |F/m + g| below this fraction of |g|.")

@@ -42,8 +42,9 @@ struct PatchProtocol {
   /// Optional patch self-gravity (none, slab, direct; self_gravity.hpp).
   SelfGravityOptions self_gravity;
   /// Shortcut: the active set (DemSystem ActiveSet, island sleeping) in the tilt, the settle
-  /// and the encounter (off when sleep_speed = 0). Not validated yet (docs/dem.md).
-  ActiveSet active_set;
+  /// and the encounter (off when sleep_speed = 0). On by default with the thresholds validated
+  /// near failure (docs/accuracy-vs-speed.md "Near failure").
+  ActiveSet active_set = validated_active_set();
   int threads = 0;
 };
 

@@ -53,8 +53,12 @@ TEST(PatchParameters, SeedTableAndCarvedBedAreParsed) {
 }
 
 TEST(PatchParameters, TheActiveSetIsParsedAndItsHysteresisChecked) {
-  const dem::PatchProtocol off = protocol_of("{}");
-  EXPECT_FALSE(off.active_set.enabled()) << "the active set is a shortcut: off by default";
+  // On by default with the thresholds validated near failure; sleep_speed: 0 turns it off.
+  const dem::PatchProtocol byDefault = protocol_of("{}");
+  EXPECT_TRUE(byDefault.active_set.enabled());
+  EXPECT_DOUBLE_EQ(byDefault.active_set.sleep_speed, dem::validated_active_set().sleep_speed);
+  EXPECT_DOUBLE_EQ(byDefault.active_set.wake_acceleration, dem::validated_active_set().wake_acceleration);
+  EXPECT_FALSE(protocol_of("sleep_speed: 0 m/s\n").active_set.enabled());
   const dem::PatchProtocol P = protocol_of("sleep_speed: 1e-7 m/s\nsleep_acceleration: 5e-4\nwake_acceleration: 2e-3\n"
                                            "sleep_checks: 5\nsleep_check_interval: 10\n");
   EXPECT_TRUE(P.active_set.enabled());
@@ -68,7 +72,7 @@ TEST(PatchParameters, TheActiveSetIsParsedAndItsHysteresisChecked) {
   EXPECT_NE(what.find("wake_acceleration"), std::string::npos) << what;
   EXPECT_NE(what.find("must exceed sleep_acceleration"), std::string::npos) << what;
   // Off, the thresholds are not checked against each other (nothing reads them).
-  EXPECT_EQ(refusal("sleep_acceleration: 5e-3\nwake_acceleration: 2e-3\n"), "");
+  EXPECT_EQ(refusal("sleep_speed: 0 m/s\nsleep_acceleration: 5e-3\nwake_acceleration: 2e-3\n"), "");
 }
 
 TEST(PatchParameters, DeclaredDefaultsAreTheStructDefaults) {
@@ -106,7 +110,7 @@ TEST(PatchParameters, DeclaredDefaultsAreTheStructDefaults) {
       {"rest_speed", {P.quiescent.rest_speed, D.quiescent.rest_speed}},
       {"rest_acceleration", {P.quiescent.rest_acceleration, D.quiescent.rest_acceleration}},
       {"skip_displacement", {P.quiescent.skip_displacement, D.quiescent.skip_displacement}},
-      // the active set (ActiveSet, off by default)
+      // the active set (on by default: validated_active_set)
       {"sleep_speed", {P.active_set.sleep_speed, D.active_set.sleep_speed}},
       {"sleep_acceleration", {P.active_set.sleep_acceleration, D.active_set.sleep_acceleration}},
       {"wake_acceleration", {P.active_set.wake_acceleration, D.active_set.wake_acceleration}},
