@@ -40,6 +40,7 @@ components:
     particles: 1785
     box: 4 m
     contact_law: seed_table
+    sleep_speed: 0 m/s      # the full computation, as the estimate assumes (the active set is on by default since 12-21)
     tilt_time: 0.1 h
     settle_time: 0.1 h
     record_interval: 300 s
