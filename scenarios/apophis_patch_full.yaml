@@ -5,8 +5,9 @@
 # reproduces its Table 1, C_n = C_t in [9.78, 263] kg/s; dt 7.2 ms), 4 h tilt, 2 h settle, then
 # the 6 h encounter; the active set its only shortcut (on by default since 12-21, validated near
 # failure: docs/dem.md "The default patch"; sleep_speed: 0 m/s for the full computation). 6.0e6 steps (4.3e10
-# particle-steps): ~46 min of one core at 15.4 M particle-steps/s (a host with AVX-512), ~3 h at
-# the 3.9 M of a host without (docs/performance.md). The stiffer overlap-rule contact at
+# particle-steps) if every step is integrated: ~2.3 h of one core on the present host (192 ns
+# per particle-step, docs/performance.md); the active set slept 64-67 % of the grain-steps of
+# 4 m near-failure patches (docs/accuracy-vs-speed.md). The stiffer overlap-rule contact at
 # 0.02 m/s (--set components.patch.contact_law=constant_stiffness) takes 1e8 steps, ~13 h.
 #   scripts/tidesurf run scenarios/apophis_2029_x.yaml
 #   scripts/tidesurf run scenarios/apophis_patch_full.yaml
