@@ -12,7 +12,8 @@ endforeach()
 # their own source lists: a tool is built with the project's flags and a half-edited family
 # outside the tool's closure cannot break it.
 foreach(tool failure_angle/failure_angle validation/patch_validation validation/active_energy shortcuts/shortcut_error
-             dem_vs_lammps/dem_tools dem_vs_lammps/friction_angle friction/angle_of_repose friction/build_bed)
+             dem_vs_lammps/dem_tools dem_vs_lammps/friction_angle friction/angle_of_repose friction/build_bed
+             validation/settle_probe)
   get_filename_component(name ${tool} NAME)
   add_executable(${name} ${tool}.cpp)
   target_link_libraries(${name} PRIVATE ${TIDESURF_COMPONENT_LIBS} tidesurf_framework)
