@@ -6,6 +6,7 @@
 //
 //   patch_validation KEY=VALUE ...   (defaults in brackets)
 //     variant=full|tilt_reuse|skip_fine|short_prep|half_box|active|active_fine   [full]
+//       or several joined by '+', e.g. active+short_prep (applied together)
 //       tilt_reuse  the bed tilted for slope - 0.9 deg (a donor of the same 2 deg step) is reused
 //       skip_fine   quiescent skip 1e-4 (rest_acceleration 2e-5) in the encounter
 //       short_prep  tilt 1 h and settle 0.5 h instead of 4 h and 2 h
@@ -16,6 +17,7 @@
 //     out=<csv> []  cache=<bed cache> [out/validation/beds]  work=<folder> [out/validation/work]
 // The drive: |g| constant, the slope rising by `rise` as a Gaussian of 30 min sigma centred in
 // the 6 h window (as bench/shortcuts), downslope direction +x.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -49,6 +51,41 @@ const bench::Args kDefaults = {  // KEY=VALUE arguments and their defaults
 
 double number(const bench::Args& a, const std::string& key) { return bench::number(kTool, a, key); }
 
+bool has_shortcut(const std::string& variant, const std::string& shortcut) {
+  const std::string padded = "+" + variant + "+";
+  return padded.find("+" + shortcut + "+") != std::string::npos;
+}
+
+/// One shortcut on top of P (the full computation). False for an unknown name.
+bool apply_shortcut(const std::string& shortcut, PatchProtocol& P, double slope, double& donor_slope) {
+  if (shortcut == "tilt_reuse") {
+    donor_slope = slope - 0.9;
+    P.tilt_reuse_deg = 2.0;
+  } else if (shortcut == "skip_fine") {
+    P.quiescent.wake_change = 1e-4;
+    P.quiescent.rest_acceleration = 2e-5;
+  } else if (shortcut == "short_prep") {
+    P.tilt_time = 3600.0;
+    P.settle_time = 1800.0;
+  } else if (shortcut == "active") {
+    // Island sleeping in every stage. A grain sleeps below 1e-7 m/s (a sleeper that would have
+    // crept at that speed misses 2 mm in 6 h, against the 3 cm of "moved") and 5e-4 |g| of
+    // imbalance; the drive wakes it after 2e-3 rad (0.11 deg) of change.
+    P.active_set = bench::sleeping_coarse();
+  } else if (shortcut == "active_fine") {
+    // The same with a 5x finer rest test and drive wake (4e-4 rad, 0.023 deg): on the first
+    // near-failure bed "active" moved 30 grains against the full run's 7, and a sleeper holding
+    // its contact forces through 0.11 deg of drive change was the first suspect.
+    P.active_set = bench::sleeping_fine();
+  } else if (shortcut == "half_box") {
+    P.params.Lx = P.params.Ly = 0.5 * P.params.Lx;
+    P.bed.count = P.bed.count / 4;
+  } else {
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -70,33 +107,24 @@ int main(int argc, char** argv) {
   P.threads = 1;
   P.cache_dir = a.at("cache");
   P.active_set = ActiveSet{};  // the full computation; the variants below add their shortcut
+  // A variant is one shortcut or several joined by '+' (active+short_prep: the combination
+  // a default would run), each applied on top of the full computation.
   double donor_slope = slope;
-  if (variant == "tilt_reuse") {
-    donor_slope = slope - 0.9;
-    P.tilt_reuse_deg = 2.0;
-  } else if (variant == "skip_fine") {
-    P.quiescent.wake_change = 1e-4;
-    P.quiescent.rest_acceleration = 2e-5;
-  } else if (variant == "short_prep") {
-    P.tilt_time = 3600.0;
-    P.settle_time = 1800.0;
-  } else if (variant == "active") {
-    // Island sleeping in every stage. A grain sleeps below 1e-7 m/s (a sleeper that would have
-    // crept at that speed misses 2 mm in 6 h, against the 3 cm of "moved") and 5e-4 |g| of
-    // imbalance; the drive wakes it after 2e-3 rad (0.11 deg) of change.
-    P.active_set = bench::sleeping_coarse();
-  } else if (variant == "active_fine") {
-    // The same with a 5x finer rest test and drive wake (4e-4 rad, 0.023 deg): on the first
-    // near-failure bed "active" moved 30 grains against the full run's 7, and a sleeper holding
-    // its contact forces through 0.11 deg of drive change was the first suspect.
-    P.active_set = bench::sleeping_fine();
-  } else if (variant == "half_box") {
-    P.params.Lx = P.params.Ly = 0.5 * P.params.Lx;
-    P.bed.count = P.bed.count / 4;
-  } else if (variant != "full") {
-    std::fprintf(stderr, "patch_validation: variant=%s: use full, tilt_reuse, skip_fine, short_prep, half_box, active or active_fine\n",
-                 variant.c_str());
-    return 2;
+  const bool reuses_tilt = has_shortcut(variant, "tilt_reuse");
+  if (variant != "full") {
+    std::size_t from = 0;
+    while (from <= variant.size()) {
+      const std::size_t plus = std::min(variant.find('+', from), variant.size());
+      const std::string shortcut = variant.substr(from, plus - from);
+      if (!apply_shortcut(shortcut, P, slope, donor_slope)) {
+        std::fprintf(stderr,
+                     "patch_validation: variant=%s: '%s' is not a shortcut; use full, or one or more of tilt_reuse, "
+                     "skip_fine, short_prep, half_box, active, active_fine joined by '+'\n",
+                     variant.c_str(), shortcut.c_str());
+        return 2;
+      }
+      from = plus + 1;
+    }
   }
   auto drive_for = [=](double s0) {
     return [=](double t) {
@@ -113,7 +141,7 @@ int main(int argc, char** argv) {
   PatchCallbacks cb;
   cb.log = [](const std::string& m) { std::fprintf(stderr, "%s\n", m.c_str()); };
   cb.progress = progress_every(5.0, name, cb.log);  // a line every 5 % with the time left
-  if (variant == "tilt_reuse") {  // the donor patch tilts the shared bed first (its encounter is not run)
+  if (reuses_tilt) {  // the donor patch tilts the shared bed first (its encounter is not run)
     PatchProtocol donor = P;
     run_patch(donor, drive_for(donor_slope), 0.0, 60.0, work + "_donor", cb);
     cb.progress = progress_every(5.0, name, cb.log);  // the patch's own count from 0
