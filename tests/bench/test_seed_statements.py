@@ -1,0 +1,95 @@
+#!/usr/bin/env python3
+"""scripts/report/seed_statements.py on a synthetic study run folder whose verdicts are known:
+the global fraction against 1 %, the timing share with its Wilson interval, the high class in
+every orientation, the mid-slope and negative-variation comparisons, the 30-orientation class
+shares, --doc writing between its markers, and clear refusals (no run folder, no markers).
+Run by ctest as seed_statements."""
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+tool = os.path.join(root, "scripts", "report", "seed_statements.py")
+failures = []
+
+
+def check(cond, what):
+    if not cond:
+        failures.append(what)
+
+
+def write_run(d):
+    os.makedirs(os.path.join(d, "response"))
+    rows = ["orientation,facet,initial_slope_deg,slope_variation_deg,a0_mps2,moved_count,resurfaced_pct,"
+            "first_motion_s,most_moving_s,wall_s,unit_key"]
+    # Mid slopes rising > 0.5 deg resurface (3-5 %) at -20 min; the others hardly (0-0.2 %, one
+    # grain at +33 min on 5 of 6); steep ones at -20 min (inside the half hour before perigee) on
+    # 13 of 15 patches, so 19 of the 26 that moved are inside it.
+    for k in range(6):
+        rows.append(f"x,{k},20,{0.6 + 0.1 * k},1e-4,5,{3 + 0.4 * k},-1500,-1200,10,u{k}")
+    for k in range(6):
+        t = "nan" if k == 0 else 2000
+        rows.append(f"x,{10 + k},20,{-1 + 0.1 * k},1e-4,{min(k, 1)},{0.04 * k},{t},{t},10,v{k}")
+    for k in range(15):
+        t = -1200 if k < 13 else 3000
+        rows.append(f"y,{20 + k},33,{0.2 + 0.1 * k},1e-4,8,{4 + 0.1 * k},{t},{t},10,w{k}")
+    open(os.path.join(d, "response", "patches.csv"), "w").write("\n".join(rows) + "\n")
+    for case, g, lo, hi, hlo in (("x", 0.9, 0.7, 1.1, 0.5), ("y", 0.5, 0.4, 0.6, 0.2), ("random_0", 0.6, 0.5, 0.7, 0.0)):
+        os.makedirs(os.path.join(d, case))
+        s = {"global_expected_resurfacing_pct": g, "global_expected_resurfacing_pct_95": [lo, hi],
+             "classes": {"high": {"facets": 10, "mean_pct": hlo + 1, "mean_pct_95": [hlo, hlo + 2]}}}
+        json.dump(s, open(os.path.join(d, case, "summary.json"), "w"))
+    orient = ["orientation,class,mean_pct,std_pct,frac_ge3", "x,high,1,0.1,0.9"]
+    for k, (h, m) in enumerate(((0.2, 0.05), (0.5, 0.08), (0.9, 0.3))):
+        orient += [f"random_{k},high,1,0.1,{h}", f"random_{k},mid,1,0.1,{m}"]
+    open(os.path.join(d, "orientations.csv"), "w").write("\n".join(orient) + "\n")
+
+
+def line(text, start):
+    found = [l for l in text.splitlines() if l.startswith("| " + start)]
+    return found[0] if len(found) == 1 else f"<{len(found)} lines starting '{start}'>"
+
+
+with tempfile.TemporaryDirectory() as d:
+    run = os.path.join(d, "run")
+    write_run(run)
+    out = subprocess.run([sys.executable, tool, run], capture_output=True, text=True)
+    check(out.returncode == 0, f"exit {out.returncode}: {out.stderr}")
+    t = out.stdout
+    check("27 patches (26 moved grains), 3 orientations" in t, "the header counts")
+    g = line(t, "about 1 %")
+    check("agrees" in g and "[0.40, 1.10] %" in g and "median 0.60 %" in g, f"global: {g}")
+    m = line(t, "grain motion")
+    # 19 of 26 patches that moved are at -20 min: 73.1 %, Wilson [53.9, 86.3] % -> agrees.
+    check("73.1 % in the half hour" in m and "Wilson [53.9, 86.3] %" in m and "| agrees" in m, f"timing: {m}")
+    h = line(t, "slopes above 30")
+    check("2 of 3 orientations" in h and "disagrees: 1 orientation without" in h, f"high slopes: {h}")
+    mid = line(t, "mid slopes")
+    check("(6 patches)" in mid and "| agrees" in mid, f"mid slopes: {mid}")
+    n = line(t, "negative")
+    check("(6 patches, 5 moved grains)" in n and "| agrees" in n, f"negative: {n}")
+    s32 = line(t, "32-80 %")
+    check("range 20.0 .. 90.0 %" in s32 and "agrees" in s32, f"high share: {s32}")
+    s10 = line(t, "about 10 %")
+    check("range 5.0 .. 30.0 %" in s10 and "agrees" in s10, f"mid share: {s10}")
+
+    doc = os.path.join(d, "doc.md")
+    open(doc, "w").write("before\n<!-- seed statements: scripts/report/seed_statements.py -->\nOLD\n"
+                         "<!-- end of the seed statements -->\nafter\n")
+    w = subprocess.run([sys.executable, tool, run, "--doc", doc], capture_output=True, text=True)
+    body = open(doc).read()
+    check(w.returncode == 0 and "OLD" not in body and "| about 1 %" in body and body.endswith("after\n"),
+          f"--doc: exit {w.returncode} {w.stderr}")
+    open(doc, "w").write("no markers\n")
+    w = subprocess.run([sys.executable, tool, run, "--doc", doc], capture_output=True, text=True)
+    check(w.returncode != 0 and "needs the lines" in w.stderr, f"--doc without markers: {w.stderr}")
+    w = subprocess.run([sys.executable, tool, os.path.join(d, "nothing")], capture_output=True, text=True)
+    check(w.returncode != 0 and "no such file" in w.stderr and "Traceback" not in w.stderr,
+          f"missing run folder: {w.stderr}")
+
+if failures:
+    print("\n".join(failures))
+    sys.exit(1)
+print("seed_statements: all checks passed")
