@@ -368,7 +368,11 @@ std::vector<std::string> spot_check_stage(const std::string& root, const std::ve
   std::vector<std::string> keys, names;
   std::vector<std::size_t> live;  // the checks that run
   std::map<std::string, Tape> tapes;  // each orientation's drive, read once
-  for (std::size_t k : spot_check_patches(run.table, wanted)) {
+  // Only this run's orientations have the drive tapes a rerun needs.
+  auto in_this_run = [&](const ResponsePatch& p) {
+    return std::any_of(cases.begin(), cases.end(), [&](const StudyCase& sc) { return sc.name == p.orientation; });
+  };
+  for (std::size_t k : spot_check_patches(run.table, wanted, in_this_run)) {
     SpotCheck c;
     c.patch = run.table.patches[k];
     c.bin = run.table.bins.bins[response_bin(run.table.bins, c.patch)];

@@ -22,27 +22,29 @@ std::size_t response_bin(const BinTable& t, const ResponsePatch& p) {
   return static_cast<std::size_t>(i) * t.n_dslope() + static_cast<std::size_t>(j);
 }
 
-std::vector<std::size_t> spot_check_patches(const ResponseTable& table, std::size_t count) {
+std::vector<std::size_t> spot_check_patches(const ResponseTable& table, std::size_t count,
+                                            const std::function<bool(const ResponsePatch&)>& runnable) {
   const BinTable& t = table.bins;
+  auto usable = [&](std::size_t k) { return !runnable || runnable(table.patches[k]); };
+  // Per bin, the usable patch nearest the bin's mean (ties: the first in the table).
+  std::vector<std::size_t> nearest(t.bins.size(), table.patches.size());
+  for (std::size_t k = 0; k < table.patches.size(); ++k) {
+    if (!usable(k)) continue;
+    const std::size_t b = response_bin(t, table.patches[k]);
+    const double d = std::fabs(table.patches[k].resurfaced_pct - t.bins[b].mean_pct);
+    if (nearest[b] == table.patches.size() || d < std::fabs(table.patches[nearest[b]].resurfaced_pct - t.bins[b].mean_pct))
+      nearest[b] = k;
+  }
   std::vector<std::size_t> bins;
   for (std::size_t b = 0; b < t.bins.size(); ++b)
-    if (t.bins[b].count >= 1 && std::isfinite(t.bins[b].mean_pct)) bins.push_back(b);
+    if (t.bins[b].count >= 1 && std::isfinite(t.bins[b].mean_pct) && nearest[b] < table.patches.size()) bins.push_back(b);
   std::stable_sort(bins.begin(), bins.end(), [&](std::size_t a, std::size_t b) {
     if (t.bins[a].mean_pct != t.bins[b].mean_pct) return t.bins[a].mean_pct > t.bins[b].mean_pct;
     return t.bins[a].count > t.bins[b].count;
   });
   bins.resize(std::min(bins.size(), count));
   std::vector<std::size_t> chosen;
-  for (std::size_t b : bins) {
-    std::size_t best = table.patches.size();
-    for (std::size_t k = 0; k < table.patches.size(); ++k) {
-      if (response_bin(t, table.patches[k]) != b) continue;
-      const double d = std::fabs(table.patches[k].resurfaced_pct - t.bins[b].mean_pct);
-      if (best == table.patches.size() || d < std::fabs(table.patches[best].resurfaced_pct - t.bins[b].mean_pct))
-        best = k;
-    }
-    if (best < table.patches.size()) chosen.push_back(best);
-  }
+  for (std::size_t b : bins) chosen.push_back(nearest[b]);
   return chosen;
 }
 

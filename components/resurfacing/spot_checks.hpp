@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstddef>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -15,8 +16,10 @@ namespace tidesurf {
 /// The patches (indices into table.patches) to rerun: one from each of the `count` bins with
 /// the highest mean resurfaced % (ties: more patches, then the lower bin index); within a
 /// bin, the patch whose result is nearest the bin's mean (ties: the first in the table).
-/// Fewer when fewer bins hold patches.
-std::vector<std::size_t> spot_check_patches(const ResponseTable& table, std::size_t count);
+/// Fewer when fewer bins hold patches. With `runnable`, only the patches it accepts count (a
+/// run can rerun only the patches of its own orientations): the most active bins holding one.
+std::vector<std::size_t> spot_check_patches(const ResponseTable& table, std::size_t count,
+                                            const std::function<bool(const ResponsePatch&)>& runnable = {});
 /// The bin (row-major index into table.bins) of a patch, clamped into the grid as bin_response.
 std::size_t response_bin(const BinTable& table, const ResponsePatch& patch);
 

@@ -37,6 +37,12 @@ TEST(SpotChecks, OnePatchFromEachOfTheMostActiveBinsTheOneNearestItsMean) {
   EXPECT_EQ(spot_check_patches(t, 10).size(), 4u) << "no more checks than bins holding patches";
   EXPECT_TRUE(spot_check_patches(t, 0).empty());
   EXPECT_TRUE(spot_check_patches(table_of({}), 2).empty());
+  // A run of orientation x only can rerun patches 0, 3, 4: bin A's usable patch is 0 (the only x
+  // one), bin B's still 3; bins without an x patch are passed over, not reported as unrunnable.
+  auto only_x = [](const ResponsePatch& p) { return p.orientation == "x"; };
+  EXPECT_EQ(spot_check_patches(t, 2, only_x), (std::vector<std::size_t>{0, 3}));
+  EXPECT_EQ(spot_check_patches(t, 10, only_x).size(), 2u) << "bins C and D hold no x patch";
+  EXPECT_TRUE(spot_check_patches(t, 2, [](const ResponsePatch&) { return false; }).empty());
   // The bin reported beside patch 6 is the edge bin it was clamped into (30-35 deg).
   const BinStats& b = t.bins.bins[response_bin(t.bins, t.patches[6])];
   EXPECT_EQ(b.slope_lo_deg, 30);
