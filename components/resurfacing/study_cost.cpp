@@ -12,6 +12,10 @@ namespace tidesurf {
 
 namespace {
 
+// The active set's measured share of the every-step time (patch wall / estimate; see
+// table_cost_lines).
+constexpr double kActiveQuietRatio = 0.24, kActiveNearFailureRatio = 0.55;
+
 // Steps of advance_to over `t` s at `dt` (it stops at the first step reaching t - 1e-9 dt).
 double steps_over(double t, double dt) { return t > 0 ? std::ceil(t / dt - 1e-9) : 0.0; }
 
@@ -205,6 +209,14 @@ std::vector<std::string> table_cost_lines(const TableCost& t, const std::vector<
   out.push_back("  total: " + range(lo, hi, hours) + " core-hours for the patches" +
                 (bed > 0 ? " + " + hours(bed) + " for the base bed (at most; one rank builds it, "
                              "the others wait for it)" : ""));
+  if (p.active_set) {
+    // Measured patch walls over this model's every-step time, on this host (docs/performance.md
+    // "The active set near failure"): 0.24 on a quiet 8 x 8 m patch, 0.31-0.55 on five 4 x 4 m
+    // near-failure ones. A projection from those ratios, not a bound.
+    out.push_back("  with the active set, at the measured ratio of patch wall to this estimate (0.24 on a quiet "
+                  "8 x 8 m patch, 0.31-0.55 on five near-failure 4 x 4 m ones): about " +
+                  range(kActiveQuietRatio * lo, kActiveNearFailureRatio * hi, hours) + " core-hours");
+  }
   std::vector<int> ks{1};
   for (int k : cores)
     if (k > 1 && std::find(ks.begin(), ks.end(), k) == ks.end()) ks.push_back(k);

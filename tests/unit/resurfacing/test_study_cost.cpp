@@ -114,6 +114,13 @@ TEST(StudyCost, HandComputedTable) {
   EXPECT_NE(all.find("tilted and settled beds: 4-10"), std::string::npos) << all;
   EXPECT_NE(all.find("wall on 4 cores"), std::string::npos) << all;
   EXPECT_NE(all.find("core-hours"), std::string::npos) << all;
+  // The active set (PatchProtocol's default) adds a projection from its measured ratios.
+  ASSERT_TRUE(t.patch.active_set);
+  EXPECT_NE(all.find("with the active set, at the measured ratio"), std::string::npos) << all;
+  P.active_set = dem::ActiveSet{};
+  std::string off;
+  for (const auto& l : table_cost_lines(estimate_table_cost(P, 200.0, plan, hand_rate()), {4}, false)) off += l + "\n";
+  EXPECT_EQ(off.find("with the active set"), std::string::npos) << off;
 }
 
 // The estimate's time step is the engine's, for each contact law, on the grains the bed draws.
