@@ -9,7 +9,9 @@ bed-to-bed spread.
 "<!-- end of the law-N validation table -->" (docs/accuracy-vs-speed.md) instead of printing it.
 Only rows with status ok count. half_box rows (box/2, count/4) are grouped under the full box
 they stand in for, and so is a full run of half the box and a quarter of the grains (the same
-bed). The verdict column applies the rule of docs/accuracy-vs-speed.md: a shortcut
+bed size; another pour, so not paired with it: the difference of the means, Welch's t and the
+two spreads, within when the means differ by at most the full box's sd). The verdict column
+applies the rule of docs/accuracy-vs-speed.md: a shortcut
 is "within the spread" when the mean of its per-seed differences in resurfaced % lies inside
 one standard deviation of the full runs across seeds and no seed differs by more than two; a
 comparison needs at least 2 common seeds, and seeds whose full run moved fewer than 10 grains
@@ -96,7 +98,16 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
         m, s = mean_sd(pct)
         wall = sum(float(rows[s]["wall_s"]) for s in seeds) / len(seeds)
         diff_txt, verdict = "-", "-"
-        if v != "full":
+        if v == "half_box" and len(seeds) >= 2 and len(full) >= 2 and not math.isnan(full_sd):
+            # A half box of seed k is another pour than the full box of seed k: no pairs. The
+            # difference of the means beside the full box's spread, and Welch's t.
+            fm, _ = mean_sd(full_pct)
+            se = math.sqrt(s * s / len(pct) + full_sd * full_sd / len(full_pct))
+            welch = f"Welch t {(m - fm) / se:+.1f}" if se > 0 else "no spread"
+            diff_txt = (f"{m - fm:+.2f} (means of {len(pct)} and {len(full_pct)} beds, unpaired; {welch}; "
+                        f"sd {s:.2f} against {full_sd:.2f})")
+            verdict = ("within" if abs(m - fm) <= full_sd else "outside") + f" the spread ({full_sd:.2f})"
+        elif v != "full":
             common = [x for x in seeds if x in full]
             d = [float(rows[x]["resurfaced_pct"]) - float(full[x]["resurfaced_pct"]) for x in common]
             if len(common) >= 2 and not math.isnan(full_sd):

@@ -45,7 +45,8 @@ with tempfile.TemporaryDirectory() as d:
     check("99" not in text, "a law-1 row leaked into the law-2 table")
     check("short_prep" not in text, "a stopped row was counted")
     hb = [l for l in text.splitlines() if l.startswith("| half_box")]
-    check(len(hb) == 1 and "+0.10 +- 0.00 (3 seeds" in hb[0] and "within the spread (2.00)" in hb[0],
+    check(len(hb) == 1 and "+0.10 (means of 3 and 3 beds, unpaired; Welch t +0.1; sd 2.00 against 2.00)" in hb[0]
+          and "within the spread (2.00)" in hb[0],
           f"half_box from the 4 m full rows: {hb}")
     sk = [l for l in text.splitlines() if l.startswith("| skip_fine")]
     check(len(sk) == 1 and "+5.00 +- 0.00 (3 seeds" in sk[0] and "outside the spread (2.00)" in sk[0],
