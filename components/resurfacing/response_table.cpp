@@ -105,6 +105,10 @@ std::vector<std::pair<std::string, std::string>> dem_parameters(const Parameters
     }
     out.emplace_back(s.key, v);
   }
+  // A table spread over several beds is another table (1, the default, keeps the digests of
+  // the one-bed tables made before the key existed).
+  if (params.has("bed_seeds") && params.integer("bed_seeds") > 1)
+    out.emplace_back("bed_seeds", std::to_string(params.integer("bed_seeds")));
   return out;
 }
 
@@ -158,10 +162,19 @@ void check_patch_store(const std::string& store, const std::vector<std::pair<std
   write_file_atomic(json, json_text(j));
 }
 
+std::uint64_t patch_bed_seed(std::uint64_t seed, long bed_seeds, const std::string& case_name, std::size_t facet) {
+  if (bed_seeds <= 1) return seed;
+  Digest d;
+  d.add(case_name + "/" + std::to_string(facet));
+  return seed + d.value() % static_cast<std::uint64_t>(bed_seeds);
+}
+
 PatchUnitSpec study_unit_spec(const Parameters& study, const std::string& response_dir, const std::string& case_name,
                               std::size_t facet, double initial_slope_deg, double slope_variation_deg) {
   PatchUnitSpec spec;
   spec.protocol = patch_protocol_from(study, response_dir);
+  if (study.has("bed_seeds"))
+    spec.protocol.seed = patch_bed_seed(spec.protocol.seed, study.integer("bed_seeds"), case_name, facet);
   spec.protocol.threads = 1;  // units are the parallel grain of a study; results do not depend on it
   spec.facet = facet;
   spec.out_dir = response_dir + "/units/" + case_name;

@@ -59,6 +59,11 @@ std::vector<std::string> differing_parameters(const Json& table_dem, const std::
 void check_patch_store(const std::string& store, const std::vector<std::pair<std::string, std::string>>& dem,
                        bool claim);
 
+/// The bed seed of a table patch: `seed` when bed_seeds is 1 (every patch on one bed, as the
+/// seed paper); else seed + (FNV-1a of "<case>/<facet>") mod bed_seeds, a fixed bed per facet
+/// whatever the draw, so a rerun or a spot check finds the same unit.
+std::uint64_t patch_bed_seed(std::uint64_t seed, long bed_seeds, const std::string& case_name, std::size_t facet);
+
 /// The unit the study runs for `facet` of orientation `case_name` (in
 /// response_dir/units/<case>/), from the study's parameters: the spec whose unit_key a
 /// finished result must carry to be reused.

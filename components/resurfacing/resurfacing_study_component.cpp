@@ -584,6 +584,12 @@ ComponentInfo ResurfacingStudy::info() {
   auto& p = i.parameters;
   p.integer("patches", "655", "Patch budget of the response table (the seed study used 655).").range(1, 1e6);
   p.integer("selection_seed", "1", "Seed of the patch draw (and of the bootstrap).").at_least(0);
+  p.integer("bed_seeds", "1", "Beds the table's patches are spread over: 1 puts every patch on the bed of `seed` "
+            "(the seed paper: 'the same rectangular patch as the initial condition for all of our SSDEM models'); N > 1 "
+            "gives each facet one of the beds seed .. seed + N - 1 (by a hash of orientation and facet), so the bins' "
+            "spread and intervals include the bed-to-bed spread (five 4 x 4 m beds under one drive resurfaced 0.13-8.41 %, "
+            "docs/accuracy-vs-speed.md) instead of one bed's bias. Each bed is built once and cached.")
+      .range(1, 100);
   p.real("pilot_fraction", "1", "0.3", "Share of the budget spent before the spreads are known (at least two per bin).")
       .range(0.01, 1);
   p.real("friction_angle", "deg", format_quantity(deg_to_rad(dem::kSeedFrictionAngleDeg), "deg"), "Only facets with an initial slope below this are simulated.").range(1, 90);
@@ -771,10 +777,16 @@ std::vector<std::string> ResurfacingStudy::plan(const std::vector<int>& cores) c
   const BinEdges edges = BinEdges::study();
   plan.bins = (edges.slope_deg.size() - 1) * (edges.dslope_deg.size() - 1);
   plan.friction_angle_deg = set.friction_angle_deg;
+  plan.base_beds = static_cast<std::size_t>(params_.integer("bed_seeds"));
   std::vector<int> k{set.threads};  // this machine's units at once, then the caller's
   k.insert(k.end(), cores.begin(), cores.end());
-  const bool bed_cached = fs::exists(protocol.cache_dir + "/bed_" + dem::bed_key(protocol) + ".bed");
-  for (auto& line : table_cost_lines(estimate_table_cost(protocol, ctx_.t_stop - ctx_.t_start, plan), k, bed_cached))
+  std::size_t beds_cached = 0;  // the beds of seed .. seed + bed_seeds - 1 (patch_bed_seed)
+  for (std::size_t b = 0; b < plan.base_beds; ++b) {
+    dem::PatchProtocol bed = protocol;
+    bed.seed = protocol.seed + b;
+    beds_cached += fs::exists(protocol.cache_dir + "/bed_" + dem::bed_key(bed) + ".bed");
+  }
+  for (auto& line : table_cost_lines(estimate_table_cost(protocol, ctx_.t_stop - ctx_.t_start, plan), k, beds_cached))
     lines.push_back(std::move(line));
   return lines;
 }

@@ -151,6 +151,7 @@ TableCost estimate_table_cost(const dem::PatchProtocol& P, double window_s, cons
   t.patch = estimate_patch_cost(P, window_s, rate);
   t.units = plan.budget;
   t.orientations = plan.orientations;
+  t.base_beds = std::max<std::size_t>(1, plan.base_beds);
   const std::size_t share = static_cast<std::size_t>(std::ceil(plan.pilot_fraction * static_cast<double>(plan.budget)));
   t.pilot_min = std::min(plan.budget, std::max<std::size_t>(share, 1));
   t.pilot_max = std::min(plan.budget, std::max<std::size_t>({share, 2 * plan.bins, 1}));
@@ -167,7 +168,10 @@ TableCost estimate_table_cost(const dem::PatchProtocol& P, double window_s, cons
   return t;
 }
 
-std::vector<std::string> table_cost_lines(const TableCost& t, const std::vector<int>& cores, bool bed_cached) {
+std::vector<std::string> table_cost_lines(const TableCost& t, const std::vector<int>& cores,
+                                          std::size_t beds_cached) {
+  beds_cached = std::min(beds_cached, t.base_beds);
+  const bool bed_cached = beds_cached == t.base_beds;  // nothing to build
   const PatchCost& p = t.patch;
   std::vector<std::string> out;
   const double n = static_cast<double>(p.particles);
@@ -177,8 +181,11 @@ std::vector<std::string> table_cost_lines(const TableCost& t, const std::vector<
                 (t.orientations == 1 ? "" : "s (the sweep's cases, each mapped onto the one table)") +
                 ", run as work units in two rounds (pilot " + count(t.pilot_min, t.pilot_max) + ", then " +
                 count(t.units - t.pilot_max, t.units - t.pilot_min) + "), one per core");
-  std::string beds = "  beds: 1 base bed (" + std::string(bed_cached ? "already in the cache: not built" : "to build") +
-                     "); tilted and settled beds: ";
+  const std::string base =
+      t.base_beds == 1 ? "1 base bed (" + std::string(bed_cached ? "already in the cache: not built" : "to build") + ")"
+                       : std::to_string(t.base_beds) + " base beds (bed_seeds; " + std::to_string(beds_cached) +
+                             " already in the cache)";
+  std::string beds = "  beds: " + base + "; tilted and settled beds: ";
   if (t.tilt_reuse_deg > 0)
     beds += count(t.tilted_min, t.tilted_max) + " (tilt_reuse " + fmt("%.3g", t.tilt_reuse_deg) +
             " deg: one per slope step and 1 % |a0| bin of the drawn patches, known once the facets are pooled; "
@@ -204,11 +211,14 @@ std::vector<std::string> table_cost_lines(const TableCost& t, const std::vector<
                   (bed_cached ? "; cached: 0" : ""));
   else
     out.push_back("  base bed build: not estimated (carved: the rubble pile's collapse)");
-  const double bed = bed_cached || !p.bed_estimated ? 0.0 : p.bed_core_s(true);
+  const double bed = !p.bed_estimated ? 0.0 : static_cast<double>(t.base_beds - beds_cached) * p.bed_core_s(true);
   const double lo = t.units_core_s(false), hi = t.units_core_s(true);
   out.push_back("  total: " + range(lo, hi, hours) + " core-hours for the patches" +
-                (bed > 0 ? " + " + hours(bed) + " for the base bed (at most; one rank builds it, "
-                             "the others wait for it)" : ""));
+                (bed > 0 ? " + " + hours(bed) +
+                               (t.base_beds - beds_cached == 1 ? std::string(" for the base bed")
+                                                               : " for " + std::to_string(t.base_beds - beds_cached) + " base beds") +
+                               " (at most; one rank builds each, the others wait for it)"
+                         : ""));
   if (p.active_set) {
     // Measured patch walls over this model's every-step time, on this host (docs/performance.md
     // "The active set near failure"): 0.24 on a quiet 8 x 8 m patch, 0.31-0.55 on five 4 x 4 m

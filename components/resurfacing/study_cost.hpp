@@ -80,12 +80,14 @@ struct TablePlan {
   double pilot_fraction = 0.3;
   std::size_t bins = 56;           ///< (slope, variation) bins: the pilot takes at least two per filled bin
   double friction_angle_deg = dem::kSeedFrictionAngleDeg;  ///< only slopes below it are simulated
+  std::size_t base_beds = 1;       ///< beds the patches are spread over (study.resurfacing's bed_seeds)
 };
 
 struct TableCost {
   PatchCost patch;
   std::size_t orientations = 1;
   std::size_t units = 0;
+  std::size_t base_beds = 1;  ///< beds the patches are spread over, each built once
   /// Pilot round size: ceil(pilot_fraction x budget), raised to two per filled bin; which bins
   /// are filled is known only once the facets are pooled, hence a range.
   std::size_t pilot_min = 0, pilot_max = 0;
@@ -109,7 +111,8 @@ TableCost estimate_table_cost(const dem::PatchProtocol& protocol, double window_
 
 /// The lines `tidesurf validate` prints for a table: units, beds, steps, the rate, core-hours
 /// and wall hours on one core and on each of `cores`, and what the estimate assumes.
-/// `bed_cached`: the base bed is already in the cache (it will not be built).
-std::vector<std::string> table_cost_lines(const TableCost& cost, const std::vector<int>& cores, bool bed_cached);
+/// `beds_cached`: how many of the base beds are already in the cache (they will not be built).
+std::vector<std::string> table_cost_lines(const TableCost& cost, const std::vector<int>& cores,
+                                          std::size_t beds_cached);
 
 }  // namespace tidesurf

@@ -289,3 +289,38 @@ TEST(Study, PatchStoreKeepsFinishedPatchesForARunInAnotherFolder) {
   EXPECT_TRUE(have_result(dir + "/fourth/response/spot_checks"));
 }
 
+
+// bed_seeds: the table's patches spread over several beds, each facet on the bed patch_bed_seed
+// gives it (result.json says which), each bed built once in the cache; a spot check reruns a
+// patch on its own bed and gets the table's bits.
+TEST(Study, BedSeedsSpreadTheTableOverBedsThatSpotChecksFindAgain) {
+  const std::string dir = temp_dir("study_bed_seeds");
+  const std::string scenario = write(
+      dir + "/beds.yaml", study_yaml(dir, "    patches: 6\n    bed_seeds: 3\n    patch_store: " + dir + "/store\n", true));
+  Result r = run("run " + scenario + " --out " + dir + "/first");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::set<long> seeds;
+  int results = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir + "/store")) {
+    if (e.path().filename() != "result.json") continue;
+    const tidesurf::Json j = tidesurf::read_json_file(e.path().string());
+    const std::string orientation = e.path().parent_path().parent_path().filename().string();
+    const std::size_t facet = j.at("facet").get<std::size_t>();
+    EXPECT_EQ(j.at("bed_seed").get<long>(), static_cast<long>(tidesurf::patch_bed_seed(1, 3, orientation, facet)))
+        << e.path();
+    seeds.insert(j.at("bed_seed").get<long>());
+    ++results;
+  }
+  EXPECT_EQ(results, 6);
+  EXPECT_GE(seeds.size(), 2u) << "six patches on three beds all landed on one";
+  int beds = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/beds")) beds += e.path().extension() == ".bed" &&
+                                                                                 e.path().filename().string().rfind("bed_", 0) == 0;
+  // One base bed per seed used, and the seed's own (built before the units start) if unused.
+  EXPECT_GE(beds, static_cast<int>(seeds.size()));
+  EXPECT_LE(beds, static_cast<int>(seeds.size()) + (seeds.count(1) ? 0 : 1));
+  r = run("run " + scenario + " --out " + dir + "/second --set components.study.spot_checks=1");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("6 patches, 0 computed in this run"));
+  EXPECT_THAT(r.output, HasSubstr(", the same; bin mean"));
+}

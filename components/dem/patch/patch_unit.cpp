@@ -172,6 +172,7 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const FacetHistory& hi
   j["top_layer_count"] = static_cast<long>(area.n_top);
   j["counted_count"] = static_cast<long>(area.n_counted);
   j["particles"] = run.radius.size();
+  j["bed_seed"] = static_cast<long>(spec.protocol.seed);
   j["lofted"] = run.lofted;
   j["steps"] = static_cast<long>(run.steps);  // since the bed was poured (cached stages included)
   j["steps_this_run"] = static_cast<long>(run.steps_this_run);
