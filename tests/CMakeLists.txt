@@ -88,7 +88,7 @@ find_program(TIDESURF_PYTHON3 python3)
 if(TIDESURF_PYTHON3)
   add_test(NAME validation_summary
            COMMAND ${TIDESURF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/test_validation_summary.py)
-  # The seed's statements beside a study run (scripts/report/seed_statements.py, which writes
+  # The seed's statements beside a study run (scripts/plots/seed_statements.py, which writes
   # docs/results-apophis.md's point-by-point table), on a synthetic run whose verdicts are known.
   add_test(NAME seed_statements
            COMMAND ${TIDESURF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/test_seed_statements.py)

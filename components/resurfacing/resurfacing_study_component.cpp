@@ -551,6 +551,8 @@ void across_stage(const std::string& root, const std::vector<StudyCase>& cases, 
                        {root + "/resurfacing_probability.csv", root + "/resurfacing_probability.png", "--column",
                         "probability_ge3_pct", "--title",
                         "Probability over " + std::to_string(cases.size()) + " orientations of >= 3 % resurfacing (%)"}));
+  // The seed paper's statements beside this run, point by point (docs/results-apophis.md).
+  notes.push_back(plot("seed_statements.py", {root, "--out", root + "/seed_statements.md"}));
   for (const auto& n : notes)
     if (!n.empty() && ctx.log) ctx.log(n);
 }
@@ -578,7 +580,9 @@ ComponentInfo ResurfacingStudy::info() {
       "surface.vtp arrays expected_resurfacing_pct and expected_resurfacing_se_pct (a sweep's cases; a single run "
       "publishes surface.expected_resurfacing for output.vtk_surface and writes resurfacing_map.csv), "
       "resurfacing_map.png; across a sweep's orientations DIR/orientations.csv/png and DIR/surface.vtp with "
-      "probability_ge3_pct and mean_expected_resurfacing_pct per facet (DIR/resurfacing_probability.png). (3) With "
+      "probability_ge3_pct and mean_expected_resurfacing_pct per facet (DIR/resurfacing_probability.png), and "
+      "DIR/seed_statements.md: the seed paper's seven resurfacing statements beside this run, each with an interval "
+      "and a verdict (scripts/plots/seed_statements.py). (3) With "
       "`spot_checks`, a few of the table's patches from its most active bins are rerun live and printed beside the "
       "table's result for the same patch and their bin's mean (DIR/response/spot_checks/).";
   auto& p = i.parameters;

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""scripts/report/seed_statements.py on a synthetic study run folder whose verdicts are known:
+"""scripts/plots/seed_statements.py on a synthetic study run folder whose verdicts are known:
 the global fraction against 1 %, the timing share with its Wilson interval, the high class in
 every orientation, the mid-slope and negative-variation comparisons, the 30-orientation class
 shares, --doc writing between its markers, and clear refusals (no run folder, no markers).
@@ -11,7 +11,7 @@ import sys
 import tempfile
 
 root = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
-tool = os.path.join(root, "scripts", "report", "seed_statements.py")
+tool = os.path.join(root, "scripts", "plots", "seed_statements.py")
 failures = []
 
 
@@ -76,12 +76,15 @@ with tempfile.TemporaryDirectory() as d:
     check("range 5.0 .. 30.0 %" in s10 and "agrees" in s10, f"mid share: {s10}")
 
     doc = os.path.join(d, "doc.md")
-    open(doc, "w").write("before\n<!-- seed statements: scripts/report/seed_statements.py -->\nOLD\n"
+    open(doc, "w").write("before\n<!-- seed statements: scripts/plots/seed_statements.py -->\nOLD\n"
                          "<!-- end of the seed statements -->\nafter\n")
     w = subprocess.run([sys.executable, tool, run, "--doc", doc], capture_output=True, text=True)
     body = open(doc).read()
     check(w.returncode == 0 and "OLD" not in body and "| about 1 %" in body and body.endswith("after\n"),
           f"--doc: exit {w.returncode} {w.stderr}")
+    md = os.path.join(d, "statements.md")
+    w = subprocess.run([sys.executable, tool, run, "--out", md], capture_output=True, text=True)
+    check(w.returncode == 0 and open(md).read() == t, f"--out: exit {w.returncode} {w.stderr}")
     open(doc, "w").write("no markers\n")
     w = subprocess.run([sys.executable, tool, run, "--doc", doc], capture_output=True, text=True)
     check(w.returncode != 0 and "needs the lines" in w.stderr, f"--doc without markers: {w.stderr}")

@@ -15,6 +15,7 @@
 #include <set>
 #include <sstream>
 
+#include "components/output/plot_script.hpp"
 #include "components/resurfacing/response_table.hpp"
 #include "components/resurfacing/surface_arrays.hpp"
 #include "framework/json.hpp"
@@ -129,6 +130,13 @@ TEST(Study, ThreeOrientationsShareOneTableThatASecondScenarioReusesAndOtherDemPa
     ASSERT_NEAR(across[1][f], sum / n, 1e-9 * (1 + std::fabs(sum))) << f;
   }
   EXPECT_TRUE(std::filesystem::exists(dir + "/out/orientations.csv"));
+  // The seed's statements beside the run (scripts/plots/seed_statements.py; skipped, with a
+  // note, where the plotting Python is missing).
+  if (tidesurf::find_plot_python("").empty()) {
+    EXPECT_THAT(r.output, HasSubstr("figure skipped"));
+  } else {
+    EXPECT_THAT(read(dir + "/out/seed_statements.md"), HasSubstr("| about 1 % of the whole surface resurfaced |"));
+  }
 
   // The same scenario again: the finished table is not recomputed.
   r = run("run " + scenario + " --out " + dir + "/out");

@@ -3,14 +3,15 @@
 beside a response-table run, point by point, each with our number, its interval and a verdict
 by a rule written in the table (issue 16 item 3; docs/results-apophis.md).
 
-    python3 scripts/report/seed_statements.py RUN_DIR [--doc FILE]
+    python3 scripts/plots/seed_statements.py RUN_DIR [--doc FILE | --out FILE]
 
 RUN_DIR is the output folder of a study sweep (scenarios/apophis_2029_table.yaml): it holds
 response/patches.csv (one row per DEM patch), <case>/summary.json (one per orientation) and
 orientations.csv (per-orientation class statistics). Cases named random_<k> are the seed's 30
 random orientations. --doc writes the table into FILE between the lines
-"<!-- seed statements: scripts/report/seed_statements.py -->" and
-"<!-- end of the seed statements -->" instead of printing it.
+"<!-- seed statements: scripts/plots/seed_statements.py -->" and
+"<!-- end of the seed statements -->" instead of printing it; --out writes it to FILE (the
+study does, as RUN_DIR/seed_statements.md, after a sweep).
 
 Intervals: a class's or the surface's expected fraction carries the study's 95 % bootstrap
 interval (summary.json); a fraction of patches, the 95 % Wilson interval of a binomial count;
@@ -25,7 +26,7 @@ import math
 import os
 import sys
 
-BEGIN = "<!-- seed statements: scripts/report/seed_statements.py -->"
+BEGIN = "<!-- seed statements: scripts/plots/seed_statements.py -->"
 END = "<!-- end of the seed statements -->"
 Z95 = 1.959964
 PERIGEE_WINDOW_S = (-1800.0, 0.0)  # "the half hour before perigee"
@@ -245,24 +246,31 @@ def table(run):
             class_share(orient, "mid", 10, 10, "about 10 % of mid-slope facets at >= 3 % over 30 orientations")]
     moved = sum(p["moved_count"] > 0 for p in patches)
     lines = [f"From `{run}`: {len(patches)} patches ({moved} moved grains), "
-             f"{len(summaries)} orientations. Command: `python3 scripts/report/seed_statements.py {run}`.",
+             f"{len(summaries)} orientations. Command: `python3 scripts/plots/seed_statements.py {run}`.",
              "", "| seed statement | tidesurf | verdict | how judged |", "| --- | --- | --- | --- |"]
     lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
     return "\n".join(lines) + "\n"
 
 
+def option(argv, name):
+    if name not in argv:
+        return None
+    k = argv.index(name)
+    if k + 1 >= len(argv):
+        fail(f"{name} needs a file")
+    return argv[k + 1]
+
+
 def main(argv):
-    args = [a for a in argv if not a.startswith("--")]
-    doc = None
-    if "--doc" in argv:
-        k = argv.index("--doc")
-        if k + 1 >= len(argv):
-            fail("--doc needs a file")
-        doc = argv[k + 1]
-        args = [a for a in args if a != doc]
-    if len(args) != 1:
-        fail("usage: seed_statements.py RUN_DIR [--doc FILE]")
+    doc, out = option(argv, "--doc"), option(argv, "--out")
+    args = [a for a in argv if not a.startswith("--") and a not in (doc, out)]
+    if len(args) != 1 or (doc and out):
+        fail("usage: seed_statements.py RUN_DIR [--doc FILE | --out FILE]")
     text = table(args[0])
+    if out:
+        with open(out, "w") as f:
+            f.write(text)
+        return
     if doc is None:
         sys.stdout.write(text)
         return
