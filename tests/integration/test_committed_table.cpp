@@ -82,13 +82,15 @@ TEST(CommittedTable, StoredPatchesCarryTheKeyTheTableScenarioGivesThemAndAreSkip
                                                kScenario, "components.study", kSource + "/scenarios", {"type", "ports"});
   // The store belongs to the scenario's DEM parameters (it refuses other ones).
   EXPECT_NO_THROW(check_patch_store(kStore, dem_parameters(study), false));
-  // The active set off leaves its keys out of the digest (so the store above kept its digest
-  // when they were declared); on, it is another table's.
-  YAML::Node sleeping = YAML::Clone(table["components"]["study"]);
-  sleeping["sleep_speed"] = "1e-7 m/s";
-  const Parameters with_active_set = validate_parameters(ResurfacingStudy::info().parameters, sleeping, kScenario,
-                                                         "components.study", kSource + "/scenarios", {"type", "ports"});
-  EXPECT_THROW(check_patch_store(kStore, dem_parameters(with_active_set), false), RunError);
+  // The active set on or off is another table (off leaves its keys out of the digest, so a store
+  // of full computations kept its digest when they were declared): the other setting is refused.
+  YAML::Node toggled = YAML::Clone(table["components"]["study"]);
+  const bool active = study.real("sleep_speed") > 0;
+  toggled["sleep_speed"] = active ? "0 m/s" : "1e-7 m/s";
+  const Parameters other = validate_parameters(ResurfacingStudy::info().parameters, toggled, kScenario,
+                                               "components.study", kSource + "/scenarios", {"type", "ports"});
+  EXPECT_THROW(check_patch_store(kStore, dem_parameters(other), false), RunError)
+      << "the store took the table with the active set " << (active ? "off" : "on");
 
   const std::vector<Stored> patches = stored_patches(3);
   ASSERT_FALSE(patches.empty()) << "no committed patch under " << kStore;
