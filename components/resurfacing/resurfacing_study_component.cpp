@@ -210,7 +210,13 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
   dem::PatchProtocol protocol = patch_protocol_from(params, dir);
   protocol.threads = 1;  // units are the parallel grain here; results do not depend on it
   auto case_of = [&](std::size_t k) -> const std::string& { return cases[where[k].case_index].name; };
-  auto unit_name = [&](std::size_t k) { return "patch " + case_of(k) + "/" + std::to_string(where[k].facet); };
+  const long bed_seeds = params.integer("bed_seeds");
+  auto unit_name = [&](std::size_t k) {
+    std::string name = "patch " + case_of(k) + "/" + std::to_string(where[k].facet);
+    if (bed_seeds > 1)  // which of the beds (bed_seeds) it runs on
+      name += " (bed " + std::to_string(patch_bed_seed(protocol.seed, bed_seeds, case_of(k), where[k].facet)) + ")";
+    return name;
+  };
   auto spec_of = [&](std::size_t k) {
     return study_unit_spec(params, dir, case_of(k), where[k].facet, pool[k].initial_slope_deg,
                            pool[k].slope_variation_deg);

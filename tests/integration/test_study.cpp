@@ -307,6 +307,7 @@ TEST(Study, BedSeedsSpreadTheTableOverBedsThatSpotChecksFindAgain) {
       dir + "/beds.yaml", study_yaml(dir, "    patches: 6\n    bed_seeds: 3\n    patch_store: " + dir + "/store\n", true));
   Result r = run("run " + scenario + " --out " + dir + "/first");
   ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, ::testing::ContainsRegex("patch [a-z]+/[0-9]+ \\(bed [1-3]\\)")) << "the progress names the bed";
   std::set<long> seeds;
   int results = 0;
   for (const auto& e : std::filesystem::recursive_directory_iterator(dir + "/store")) {
