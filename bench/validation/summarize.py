@@ -107,6 +107,8 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
             diff_txt = (f"{m - fm:+.2f} (means of {len(pct)} and {len(full_pct)} beds, unpaired; {welch}; "
                         f"sd {s:.2f} against {full_sd:.2f})")
             verdict = ("within" if abs(m - fm) <= full_sd else "outside") + f" the spread ({full_sd:.2f})"
+            if min(len(pct), len(full_pct)) < 5:
+                verdict += f"; provisional: {min(len(pct), len(full_pct))} of the 5 seeds asked"
         elif v != "full":
             common = [x for x in seeds if x in full]
             d = [float(rows[x]["resurfaced_pct"]) - float(full[x]["resurfaced_pct"]) for x in common]
@@ -121,6 +123,8 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
                 diff_txt = f"{fmt(dm, ds, sign='+')} ({len(common)} seeds, {paired})"
                 inside = abs(dm) <= full_sd and all(abs(x) <= 2 * full_sd for x in d)
                 verdict = ("within" if inside else "outside") + f" the spread ({full_sd:.2f})"
+                if len(common) < 5:
+                    verdict += f"; provisional: {len(common)} of the 5 seeds asked"
             elif common:
                 diff_txt = " / ".join(f"{x:+.2f}" for x in d) + f" ({len(common)} seed)"
                 verdict = "too few seeds"

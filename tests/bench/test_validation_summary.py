@@ -48,6 +48,7 @@ with tempfile.TemporaryDirectory() as d:
     check(len(hb) == 1 and "+0.10 (means of 3 and 3 beds, unpaired; Welch t +0.1; sd 2.00 against 2.00)" in hb[0]
           and "within the spread (2.00)" in hb[0],
           f"half_box from the 4 m full rows: {hb}")
+    check(len(hb) == 1 and "provisional: 3 of the 5 seeds asked" in hb[0], f"fewer than 5 seeds is provisional: {hb}")
     sk = [l for l in text.splitlines() if l.startswith("| skip_fine")]
     check(len(sk) == 1 and "+5.00 +- 0.00 (3 seeds" in sk[0] and "outside the spread (2.00)" in sk[0],
           f"skip_fine verdict: {sk}")
