@@ -14,7 +14,7 @@ two spreads, within when the means differ by at most the full box's sd). The ver
 applies the rule of docs/accuracy-vs-speed.md: a shortcut
 is "within the spread" when the mean of its per-seed differences in resurfaced % lies inside
 one standard deviation of the full runs across seeds and no seed differs by more than two; a
-comparison needs at least 2 common seeds, and seeds whose full run moved fewer than 10 grains
+comparison needs at least 2 common seeds (below the 5 the issue asks it is marked provisional), and seeds whose full run moved fewer than 10 grains
 are named (they compare little). Beside it, the paired t statistic of the per-seed differences
 (mean over its standard error): a shift the same on every seed shows there even when the
 beds' spread is wider than it."""
