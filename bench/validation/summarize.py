@@ -74,6 +74,11 @@ def mean_sd(v):
     return m, s
 
 
+def provisional(n):
+    """A verdict on fewer than the 5 seeds issue 15 asks for is said to be provisional."""
+    return f"; provisional: {n} of the 5 seeds asked" if n < 5 else ""
+
+
 def fmt(m, s, digits=2, sign=""):
     if math.isnan(m):
         return "-"
@@ -106,9 +111,8 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
             welch = f"Welch t {(m - fm) / se:+.1f}" if se > 0 else "no spread"
             diff_txt = (f"{m - fm:+.2f} (means of {len(pct)} and {len(full_pct)} beds, unpaired; {welch}; "
                         f"sd {s:.2f} against {full_sd:.2f})")
-            verdict = ("within" if abs(m - fm) <= full_sd else "outside") + f" the spread ({full_sd:.2f})"
-            if min(len(pct), len(full_pct)) < 5:
-                verdict += f"; provisional: {min(len(pct), len(full_pct))} of the 5 seeds asked"
+            verdict = (("within" if abs(m - fm) <= full_sd else "outside") + f" the spread ({full_sd:.2f})" +
+                       provisional(min(len(pct), len(full_pct))))
         elif v != "full":
             common = [x for x in seeds if x in full]
             d = [float(rows[x]["resurfaced_pct"]) - float(full[x]["resurfaced_pct"]) for x in common]
@@ -122,9 +126,7 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
                     paired = "the same on every seed"
                 diff_txt = f"{fmt(dm, ds, sign='+')} ({len(common)} seeds, {paired})"
                 inside = abs(dm) <= full_sd and all(abs(x) <= 2 * full_sd for x in d)
-                verdict = ("within" if inside else "outside") + f" the spread ({full_sd:.2f})"
-                if len(common) < 5:
-                    verdict += f"; provisional: {len(common)} of the 5 seeds asked"
+                verdict = ("within" if inside else "outside") + f" the spread ({full_sd:.2f})" + provisional(len(common))
             elif common:
                 diff_txt = " / ".join(f"{x:+.2f}" for x in d) + f" ({len(common)} seed)"
                 verdict = "too few seeds"

@@ -24,6 +24,7 @@ import glob
 import json
 import math
 import os
+import statistics
 import sys
 
 BEGIN = "<!-- seed statements: scripts/plots/seed_statements.py -->"
@@ -93,8 +94,8 @@ def mean_ci(v):
     if len(v) < 2:
         m = v[0] if v else math.nan
         return m, math.nan, math.nan
-    m = sum(v) / len(v)
-    se = math.sqrt(sum((x - m) ** 2 for x in v) / (len(v) - 1) / len(v))
+    m = statistics.fmean(v)
+    se = statistics.stdev(v) / math.sqrt(len(v))
     return m, m - Z95 * se, m + Z95 * se
 
 
@@ -116,19 +117,21 @@ def global_fraction(summaries):
             lo, hi = s.get("global_expected_resurfacing_pct_95", [math.nan, math.nan])
             named.append(f"{case} {pct(s['global_expected_resurfacing_pct'])} {interval(lo, hi)}")
     vals = sorted(s["global_expected_resurfacing_pct"] for s in summaries.values())
-    los = [s.get("global_expected_resurfacing_pct_95", [math.nan])[0] for s in summaries.values()]
-    his = [s.get("global_expected_resurfacing_pct_95", [math.nan, math.nan])[1] for s in summaries.values()]
-    lo, hi = min(los), max(his)
-    median = vals[len(vals) // 2] if len(vals) % 2 else 0.5 * (vals[len(vals) // 2 - 1] + vals[len(vals) // 2])
+    bounds = [s.get("global_expected_resurfacing_pct_95", [math.nan, math.nan]) for s in summaries.values()]
+    # One orientation without an interval leaves the span unknown (min/max would skip NaN by luck of order).
+    known = all(not math.isnan(b[0]) and not math.isnan(b[1]) for b in bounds)
+    lo, hi = (min(b[0] for b in bounds), max(b[1] for b in bounds)) if known else (math.nan, math.nan)
+    median = statistics.median(vals)
     ours = (f"{'; '.join(named)}; over the {len(vals)} orientations median {pct(median)}, "
-            f"range {pct(vals[0])} .. {pct(vals[-1])}, 95 % intervals within {interval(lo, hi)}")
+            f"range {pct(vals[0])} .. {pct(vals[-1])}, "
+            + (f"95 % intervals within {interval(lo, hi)}" if known else "not every orientation has a 95 % interval"))
     if math.isnan(lo):
         verdict = "undecided: no interval"
     elif lo <= 1.0 <= hi:
         verdict = "agrees: 1 % lies inside the orientations' 95 % intervals"
     else:
-        verdict = (f"disagrees: ours is {'lower' if hi < 1.0 else 'higher'}, about "
-                   f"{(median / 1.0):.2g} times the seed's 1 %")
+        verdict = (f"disagrees: ours is {'lower' if hi < 1.0 else 'higher'}, the median about "
+                   f"{median:.2g} times the seed's 1 %")
     return ("about 1 % of the whole surface resurfaced", ours, verdict,
             "rule: agrees when 1 % lies inside the span of the orientations' 95 % intervals")
 
@@ -223,7 +226,7 @@ def class_share(orient, cls, seed_lo, seed_hi, statement):
                     and not math.isnan(v[cls]))
     if not shares:
         return (statement, "no random_<k> orientation in orientations.csv", "undecided: no data", "")
-    median = shares[len(shares) // 2]
+    median = statistics.median(shares)
     ours = (f"over {len(shares)} random orientations: median {median:.1f} %, range {shares[0]:.1f} .. "
             f"{shares[-1]:.1f} % of the class's facets at >= 3 %")
     if shares[-1] < seed_lo:

@@ -75,6 +75,15 @@ with tempfile.TemporaryDirectory() as d:
     s10 = line(t, "about 10 %")
     check("range 5.0 .. 30.0 %" in s10 and "agrees" in s10, f"mid share: {s10}")
 
+    # One orientation without an interval: the span is unknown, whichever order the cases come in.
+    import shutil
+    gap = os.path.join(d, "gap")
+    shutil.copytree(run, gap)
+    os.makedirs(os.path.join(gap, "w"))
+    json.dump({"global_expected_resurfacing_pct": 0.7, "classes": {}}, open(os.path.join(gap, "w", "summary.json"), "w"))
+    g2 = line(subprocess.run([sys.executable, tool, gap], capture_output=True, text=True).stdout, "about 1 %")
+    check("undecided: no interval" in g2, f"an orientation without an interval: {g2}")
+
     doc = os.path.join(d, "doc.md")
     open(doc, "w").write("before\n<!-- seed statements: scripts/plots/seed_statements.py -->\nOLD\n"
                          "<!-- end of the seed statements -->\nafter\n")
