@@ -62,7 +62,9 @@ with tempfile.TemporaryDirectory() as d:
     g = line(t, "about 1 %")
     check("agrees" in g and "[0.40, 1.10] %" in g and "median 0.60 %" in g, f"global: {g}")
     m = line(t, "grain motion")
-    # 19 of 26 patches that moved are at -20 min: 73.1 %, Wilson [53.9, 86.3] % -> agrees.
+    # 19 of 26 patches that moved are at -20 min: 73.1 %, Wilson [53.9, 86.3] % -> agrees (the
+    # interval's definition solved independently: the roots in p of (19/26 - p)^2 = z^2 p (1 - p) / 26
+    # are 0.53917 and 0.86296).
     check("73.1 % in the half hour" in m and "Wilson [53.9, 86.3] %" in m and "| agrees" in m, f"timing: {m}")
     h = line(t, "slopes above 30")
     check("2 of 3 orientations" in h and "disagrees: 1 orientation without" in h, f"high slopes: {h}")
