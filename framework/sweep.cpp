@@ -233,8 +233,11 @@ int run_sweep(const std::string& path, const LoadOptions& options, const std::ve
     }
     csv += "\n";
   }
-  std::filesystem::create_directories(root_dir);
-  write_file_atomic(root_dir + "/cases.csv", csv);
+  // Rank 0 owns the folder; a second rank writing the same file raced it for the rename (CI, 12-21).
+  if (lock) {
+    std::filesystem::create_directories(root_dir);
+    write_file_atomic(root_dir + "/cases.csv", csv);
+  }
   // Component types that combine cases (e.g. the orientations table of a study).
   std::vector<std::string> dirs;
   for (const auto& c : cases) dirs.push_back(root_dir + "/" + c.name);
@@ -255,7 +258,7 @@ int run_sweep(const std::string& path, const LoadOptions& options, const std::ve
     outcome.params = &n.component->params();
     info->after_sweep(outcome);
   }
-  if (!options.quiet) std::cout << "wrote " << root_dir << "/cases.csv (" << table.size() << " cases, " << ran << " run)\n";
+  if (lock && !options.quiet) std::cout << "wrote " << root_dir << "/cases.csv (" << table.size() << " cases, " << ran << " run)\n";
   return ran;
 }
 
