@@ -208,7 +208,7 @@ std::vector<std::string> table_cost_lines(const TableCost& t, const std::vector<
     out.push_back("  base bed build: " + sci(p.bed_steps(false)) + "-" + sci(p.bed_steps(true)) + " steps, " +
                   duration(p.bed_core_s(false)) + " to " + duration(p.bed_core_s(true)) +
                   " of one core (stages at rest at their minimum time, or at their time limit)" +
-                  (bed_cached ? "; cached: 0" : ""));
+                  (bed_cached ? "; every base bed is in the cache, so none is built" : ""));
   else
     out.push_back("  base bed build: not estimated (carved: the rubble pile's collapse)");
   const double bed = !p.bed_estimated ? 0.0 : static_cast<double>(t.base_beds - beds_cached) * p.bed_core_s(true);
