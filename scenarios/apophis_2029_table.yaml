@@ -1,21 +1,29 @@
 # The Apophis 2029 response table computed here (issue 16): the seed's design (one table from
 # the pooled facets of the 3 representative and 30 random orientations, maps for all 33) with
-# the default patch of docs/dem.md "The default patch": full size (7141 grains, 8 x 8 m), the
-# seed's contact (contact_law: seed_table, Kim et al. 2023 Table 1), the full protocol (4 h
-# tilt, 2 h settle, 6 h encounter) and no shortcut. A budget of 120 patches (the pilot takes
-# two per bin with facets, the rest goes where the spread is largest); raising `patches` later
-# keeps every patch already computed (the draw is nested).
-# One patch is ~6 M steps of 7141 grains: ~50 min of one core on the host of 12-18, ~2.3 h
-# estimated on the present host (`tidesurf validate`, docs/performance.md), so the
-# table takes days on 2 cores and runs across sessions: every finished patch's result.json and
-# moved.csv go to data/response/apophis_2029/<orientation>/patch_<facet>/ (patch_store, committed),
-# and a rerun, in any session, computes only what is not there.
+# the default patch of docs/dem.md "The default patch": the seed's contact (contact_law:
+# seed_table, Kim et al. 2023 Table 1), the seed's protocol (4 h tilt, 2 h settle, 6 h
+# encounter) and, of the shortcuts, only those whose difference from the full computation lay
+# within the bed-to-bed spread on near-failure beds (5 seeds; docs/accuracy-vs-speed.md):
+#   - 4 x 4 m patches of 1785 grains instead of the seed's 8 x 8 m (7141): 4 m beds under the
+#     8 m drive resurfaced 2.54 +- 3.46 % (5 beds) against 8 m beds' 3.81 +- 1.65 % (3 beds at
+#     the switch, Welch t -0.7: within the spread by the rule, provisional while 8 m beds 4-5
+#     run; the 4 m mean is the lower one, which the table's docs carry as a possible bias);
+#   - the active set (dem.patch's default): -0.57 +- 1.46 % against the full runs (5 beds, paired);
+#   - five beds (bed_seeds: 5, the validation's beds 1-5): one bed would put its own bias
+#     (0.13-8.41 % across the five under one drive) into every bin.
+# Not taken though within the spread: the shortened preparation (it lowers the mean).
+# A budget of 120 patches (the pilot takes two per bin with facets, the rest goes where the
+# spread is largest); raising `patches` later keeps every patch already computed (the draw is
+# nested). `tidesurf validate` projects 16.6-38 core-hours, so the table runs across sessions:
+# every finished patch's result.json and moved.csv go to
+# data/response/apophis_2029/<orientation>/patch_<facet>/ (patch_store, committed), and a
+# rerun, in any session, computes only what is not there.
 #   nohup build/release/tidesurf run scenarios/apophis_2029_table.yaml &     # one core
 #   scripts/tidesurf run scenarios/apophis_2029_table.yaml --set components.study.unit_threads=2
 # Provenance: data/response/apophis_2029/README.md.
 scenario:
   name: apophis_2029_table
-  description: The Apophis 2029 response table computed on this machine (seed contact, full-size patches), built across sessions.
+  description: The Apophis 2029 response table computed on this machine (seed contact, 4 x 4 m patches on five beds, active set), built across sessions.
 
 time:
   epoch: 2029-04-13T21:46:12.746 TDB
@@ -44,9 +52,11 @@ components:
     type: study.resurfacing
     patches: 120
     unit_threads: 1
+    particles: 1785      # 4 x 4 m (docs/accuracy-vs-speed.md, patch size)
+    box: 4 m
+    bed_seeds: 5
     contact_law: seed_table
     preparation: poured
-    sleep_speed: 0 m/s   # no active set (dem.patch's default since 12-21): the store holds full computations
     patch_store: ../data/response/apophis_2029
     cache_dir: ../out/bed_cache
   map:
