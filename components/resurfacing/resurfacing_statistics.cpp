@@ -210,6 +210,7 @@ ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slo
   s.facet_class.assign(n, -1);
   s.facet_bin.assign(n, -1);
   double weighted = 0.0;
+  std::vector<char> zero_filled(n, 0);
   for (std::size_t f = 0; f < n; ++f) {
     s.facet_class[f] = slope_class(slope[f], opt);
     if ((!lofting.empty() && lofting[f]) || !std::isfinite(slope[f]) || !std::isfinite(change[f])) {
@@ -224,6 +225,7 @@ ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slo
     s.clamped += clamped;
     s.from_neighbour += source[k] == 1;
     s.zero_filled += source[k] == 2;
+    zero_filled[f] = source[k] == 2;
     s.facet_pct[f] = value[k];
     s.facet_se_pct[f] = value_se[k];
     s.facet_bin[f] = static_cast<int>(k);
@@ -235,11 +237,12 @@ ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slo
   // Per class: area-weighted mean, then the area-weighted spread about it (two passes).
   for (int c = 0; c < 3; ++c) {
     ClassSummary& cs = s.classes[c];
-    double sum = 0.0, n_ge = 0.0, a_ge = 0.0;
+    double sum = 0.0, n_ge = 0.0, a_ge = 0.0, a_zero = 0.0;
     for (std::size_t f = 0; f < n; ++f) {
       if (s.facet_class[f] != c || std::isnan(s.facet_pct[f])) continue;
       ++cs.facets;
       cs.area_m2 += area[f];
+      if (zero_filled[f]) a_zero += area[f];
       sum += area[f] * s.facet_pct[f];
       if (s.facet_pct[f] >= opt.threshold_pct) {
         n_ge += 1.0;
@@ -253,6 +256,7 @@ ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slo
       continue;
     }
     cs.mean_pct = sum / cs.area_m2;
+    cs.area_frac_zero_filled = a_zero / cs.area_m2;
     double ss = 0.0;
     for (std::size_t f = 0; f < n; ++f) {
       if (s.facet_class[f] != c || std::isnan(s.facet_pct[f])) continue;
@@ -288,6 +292,7 @@ Json ResurfacingSummary::to_json() const {
     o["std_pct"] = number_or_null(x.std_pct);
     o["frac_facets_ge_threshold"] = number_or_null(x.frac_ge_threshold);
     o["frac_area_ge_threshold"] = number_or_null(x.area_frac_ge_threshold);
+    o["frac_area_zero_filled"] = number_or_null(x.area_frac_zero_filled);
     cls[slope_class_name(c)] = o;
   }
   j["classes"] = cls;

@@ -92,6 +92,9 @@ struct ClassSummary {
   double std_pct = 0.0;        ///< area-weighted population std; NaN when empty
   double frac_ge_threshold = 0.0;       ///< fraction of facets (by count) at >= threshold
   double area_frac_ge_threshold = 0.0;  ///< the same by area
+  /// Share of the class's area whose slope row holds no patch (set to 0 by the empty-bin rule:
+  /// no measurement; large in an interim or small table).
+  double area_frac_zero_filled = 0.0;
 };
 
 struct ResurfacingSummary {

@@ -95,6 +95,7 @@ struct StudySettings {
   std::size_t replicates = 2000;
   double threshold_pct = 3.0;
   std::string patch_store;  ///< folder of finished patch results kept beside the run folder ("" : none)
+  bool finished_only = false;  ///< an interim table: the pilot's finished patches, none computed
 };
 
 // The small files of a finished unit that the patch store keeps (no beds, dumps or snapshots).
@@ -123,6 +124,7 @@ StudySettings settings_of(const Parameters& p) {
   if (s.threads <= 0) s.threads = std::max(1, omp_get_max_threads());
   s.replicates = static_cast<std::size_t>(p.integer("bootstrap"));
   if (p.has("patch_store")) s.patch_store = p.string("patch_store");
+  s.finished_only = p.boolean("finished_only");
   return s;
 }
 
@@ -130,7 +132,7 @@ StudySettings settings_of(const Parameters& p) {
 struct TableRun {
   ResponseTable table;
   std::size_t computed = 0;  ///< patches computed in this run (0: found or named)
-  std::string origin;        ///< "computed", "found", "named"
+  std::string origin;        ///< "computed", "found", "named", "interim"
 };
 
 /// A unit of the table: pool facet of some case.
@@ -168,14 +170,18 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
     return run;
   }
   const std::string dir = root + "/response";
-  if (response_table_exists(dir)) {
+  const StudySettings set = settings_of(params);
+  // An interim table left in the run folder is a view, never the finished table.
+  const bool interim_found =
+      response_table_exists(dir) && read_json_file(dir + "/response.json").value("interim", false);
+  if (interim_found && !set.finished_only) log("response table " + dir + ": an interim table of an earlier run, not taken");
+  if (response_table_exists(dir) && !interim_found) {  // finished: more than an interim view could give
     run.table = load_response_table(dir, dem);
     run.origin = "found";
     log("response table " + dir + " finished earlier (DEM digest " + run.table.digest + "): " +
         std::to_string(run.table.patches.size()) + " patches, 0 computed");
     return run;
   }
-  const StudySettings set = settings_of(params);
   // The pool: every facet of every orientation that can be simulated.
   std::vector<PoolFacet> pool;
   std::vector<PoolEntry> where;
@@ -226,10 +232,14 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
   std::vector<double> round0_results;
   std::vector<std::size_t> rounds;
   const double wall0 = omp_get_wtime();
-  for (int r = 0; r < 2; ++r) {
-    const std::vector<std::size_t> units = sampler.round(r, round0_results);
-    rounds.push_back(units.size());
-    if (units.empty()) continue;
+  std::size_t pilot_drawn = 0;
+  for (int r = 0; r < (set.finished_only ? 1 : 2); ++r) {
+    std::vector<std::size_t> units = sampler.round(r, round0_results);
+    if (r == 0) pilot_drawn = units.size();
+    if (units.empty()) {
+      rounds.push_back(0);
+      continue;
+    }
     // The drives of this round's units only: a whole tape per orientation would not fit 33 times.
     std::map<std::size_t, FacetHistory> history;
     for (std::size_t c = 0; c < cases.size(); ++c) {
@@ -242,6 +252,27 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
     }
     std::vector<std::string> keys(units.size());
     for (std::size_t u = 0; u < units.size(); ++u) keys[u] = unit_key(spec_of(units[u]), history.at(units[u]));
+    if (set.finished_only) {  // keep the drawn units already finished, in draw order; run none
+      std::vector<std::size_t> kept_units;
+      std::vector<std::string> kept_keys;
+      for (std::size_t u = 0; u < units.size(); ++u) {
+        PatchUnitResult done;
+        if (find_finished_patch(set.patch_store, case_of(units[u]), spec_of(units[u]), keys[u], &done)) {
+          kept_units.push_back(units[u]);
+          kept_keys.push_back(keys[u]);
+        }
+      }
+      log("response table, interim (finished_only): " + std::to_string(kept_units.size()) + " of the pilot's " +
+          std::to_string(units.size()) + " patches are finished; none is computed, the adaptive round waits for the "
+          "whole pilot");
+      if (kept_units.empty())
+        throw RunError("study: finished_only: none of the pilot's " + std::to_string(units.size()) +
+                       " patches is finished in " + (set.patch_store.empty() ? dir : set.patch_store + " or " + dir) +
+                       " for these inputs; run the table without finished_only first");
+      units = kept_units;
+      keys = kept_keys;
+    }
+    rounds.push_back(units.size());
     // A unit is finished when the store or the run folder holds its result for these inputs.
     auto result_of = [&](std::size_t u, PatchUnitResult* res) {
       return find_finished_patch(set.patch_store, case_of(units[u]), spec_of(units[u]), keys[u], res);
@@ -266,6 +297,7 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
         if (fa.initial_slope_deg != fb.initial_slope_deg) return fa.initial_slope_deg > fb.initial_slope_deg;
         return fa.slope_variation_deg > fb.slope_variation_deg;
       });
+    if (set.finished_only) batches.clear();  // nothing to run
     const FacetHistory& h0 = history.begin()->second;
     const PatchCost cost = estimate_patch_cost(protocol, h0.t.back() - h0.t.front());
     for (std::size_t b = 0; b < batches.size(); ++b) {
@@ -311,12 +343,13 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
       if (r == 0) round0_results.push_back(res.resurfaced_pct);
     }
   }
-  run.origin = "computed";
+  run.origin = set.finished_only ? "interim" : "computed";
   run.table.dir = dir;
   run.table.digest = dem_digest(dem);
   run.table.patches = patches;
   run.table.bins = bin_response(patches, BinEdges::study());
   Json& j = run.table.provenance = Json::object();
+  if (set.finished_only) j["interim"] = true;  // here: a key added after `Json& p` below would move p (ordered map)
   j["dem_digest"] = run.table.digest;
   j["dem_parameters"] = Json::object();
   for (const auto& [k, v] : params.resolved())
@@ -328,6 +361,11 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
   p["budget"] = set.budget;
   p["rounds"] = Json(rounds);
   p["pilot_fraction"] = set.pilot_fraction;
+  if (set.finished_only) {
+    p["interim"] = "finished_only: " + std::to_string(patches.size()) + " of the pilot's " + std::to_string(pilot_drawn) +
+                   " patches (of a budget of " + std::to_string(set.budget) + "), none computed; bins hold fewer "
+                   "patches than the finished table will";
+  }
   p["selection_seed"] = set.seed;
   p["friction_angle_deg"] = set.friction_angle_deg;
   p["allocation"] = "pilot (at least two per bin), then greedy Neyman n_b ~ W_b S_b (adaptive_sampling.hpp)";
@@ -466,14 +504,21 @@ OrientationMap map_orientation(const TableRun& run, const StudyCase& c, const St
   for (int k = 0; k < 3; ++k) weights.push_back(bin_weights(m.summary, f.area, k));
   m.intervals = bootstrap_weighted_means(bins, samples_by_bin(bins, results), weights, set.replicates, set.seed);
   char buf[400];
-  std::snprintf(buf, sizeof buf, "%s: global expected resurfaced fraction %s (%zu patches in the table, %zu computed now)",
-                c.name.c_str(), format_interval(m.intervals[0]).c_str(), run.table.patches.size(), run.computed);
+  std::snprintf(buf, sizeof buf, "%s: global expected resurfaced fraction %s (%zu patches in the table%s, %zu computed now)",
+                c.name.c_str(), format_interval(m.intervals[0]).c_str(), run.table.patches.size(),
+                run.origin == "interim" ? ": an interim table, the pilot's finished patches only" : "", run.computed);
   m.lines.push_back(buf);
   for (int k = 0; k < 3; ++k) {
     const auto& cs = m.summary.classes[k];
     std::snprintf(buf, sizeof buf, "%s:   %-4s slopes: mean %s, std %.3g %%, %.1f %% of facets at >= 3 %%", c.name.c_str(),
                   slope_class_name(k), format_interval(m.intervals[k + 1]).c_str(), cs.std_pct, 100 * cs.frac_ge_threshold);
-    m.lines.push_back(buf);
+    std::string line = buf;
+    if (cs.area_frac_zero_filled > 0) {  // a zero there is the empty-bin rule, not a measurement
+      std::snprintf(buf, sizeof buf, "; %.0f %% of its area in slope rows without a patch (0 by the empty-bin rule, not measured)",
+                    100 * cs.area_frac_zero_filled);
+      line += buf;
+    }
+    m.lines.push_back(line);
   }
   if (ctx.rank != 0) return m;
   Json s = m.summary.to_json();
@@ -614,6 +659,11 @@ ComponentInfo ResurfacingStudy::info() {
          "recomputed, so a table can be built across sessions (data/response/apophis_2029). A store belongs to one "
          "set of DEM parameters (its store.json); another is refused.")
       .optional_value();
+  p.boolean("finished_only", "false", "Build the response table from the patches already finished (the patch store "
+            "or the run folder) and compute none: an interim view of a table built across sessions. Only the pilot "
+            "round enters (its later, adaptive round needs the whole pilot); response.json says `interim` with the "
+            "counts, and a later run without this key computes the rest (it never takes an interim table as "
+            "finished). Refused when no drawn patch is finished.");
   p.integer("spot_checks", "0", "After the table (computed, found, named or read from the patch store), rerun this many "
             "of its patches live, one from each of the bins with the highest mean, and "
             "print each beside the table's result for the same patch and the bin's mean and standard error "

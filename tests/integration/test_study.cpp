@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -297,6 +298,52 @@ TEST(Study, PatchStoreKeepsFinishedPatchesForARunInAnotherFolder) {
   EXPECT_TRUE(have_result(dir + "/fourth/response/spot_checks"));
 }
 
+
+// finished_only: an interim table from the finished patches of the pilot (a table built across
+// sessions, viewed before it is done), marked as such, never taken as the finished table.
+TEST(Study, FinishedOnlyGivesAnInterimTableOfTheFinishedPatchesThatALaterRunCompletes) {
+  const std::string dir = temp_dir("study_interim");
+  const std::string scenario =
+      write(dir + "/interim.yaml", study_yaml(dir, "    patches: 3\n    patch_store: " + dir + "/store\n", true));
+  // Nothing finished yet: refused, saying what to do.
+  Result r = run("run " + scenario + " --out " + dir + "/empty --set components.study.finished_only=true");
+  EXPECT_NE(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("finished_only: none of the pilot's 3 patches is finished"));
+  r = run("run " + scenario + " --out " + dir + "/full");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto full = tidesurf::read_patches_csv(dir + "/full/response/patches.csv");
+  ASSERT_EQ(full.size(), 3u);
+  ASSERT_GT(moved_in(dir + "/full/response/patches.csv"), 0) << "the patches compared below moved nothing";
+  // Take one patch out of the store (a session cut short): the interim table holds the other two.
+  const auto& gone = full.back();
+  std::filesystem::remove_all(dir + "/store/" + gone.orientation + "/patch_" + std::to_string(gone.facet));
+  r = run("run " + scenario + " --out " + dir + "/view --set components.study.finished_only=true");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("interim (finished_only): 2 of the pilot's 3 patches are finished; none is computed"));
+  EXPECT_THAT(r.output, HasSubstr("an interim table, the pilot's finished patches only, 0 computed now"));
+  const auto interim = tidesurf::read_patches_csv(dir + "/view/response/patches.csv");
+  ASSERT_EQ(interim.size(), 2u);
+  for (const auto& p : interim) {
+    const auto same = std::find_if(full.begin(), full.end(), [&](const auto& f) { return f.unit_key == p.unit_key; });
+    ASSERT_NE(same, full.end()) << "an interim patch that the full table does not have";
+    EXPECT_EQ(p.resurfaced_pct, same->resurfaced_pct);
+    EXPECT_NE(p.unit_key, gone.unit_key);
+  }
+  const tidesurf::Json j = tidesurf::read_json_file(dir + "/view/response/response.json");
+  EXPECT_TRUE(j.value("interim", false));
+  EXPECT_THAT(j.at("protocol").at("interim").get<std::string>(), HasSubstr("2 of the pilot's 3 patches"));
+  EXPECT_FALSE(std::filesystem::exists(dir + "/view/response/units/" + gone.orientation + "/patch_" +
+                                       std::to_string(gone.facet) + "/result.json"))
+      << "finished_only computed a patch";
+  // The same folder without finished_only: the interim table is not taken; the missing patch is
+  // computed (the same bits as before) and the table is whole.
+  r = run("run " + scenario + " --out " + dir + "/view");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("an interim table of an earlier run, not taken"));
+  EXPECT_THAT(r.output, HasSubstr("3 patches, 1 computed in this run"));
+  EXPECT_FALSE(tidesurf::read_json_file(dir + "/view/response/response.json").value("interim", false));
+  EXPECT_EQ(without_wall_time(dir + "/view/response/patches.csv"), without_wall_time(dir + "/full/response/patches.csv"));
+}
 
 // bed_seeds: the table's patches spread over several beds, each facet on the bed patch_bed_seed
 // gives it (result.json says which), each bed built once in the cache; a spot check reruns a

@@ -139,6 +139,10 @@ TEST(ResurfacingStatistics, ExtrapolationAndClassFigures) {
   EXPECT_NEAR(low.mean_pct, 1.5, kTol);
   EXPECT_NEAR(low.std_pct, std::sqrt(0.75), kTol);
   EXPECT_EQ(low.frac_ge_threshold, 0.0);
+  // f4 (area 1 of the class's 4) is the one zero-filled facet: a quarter, unmeasured.
+  EXPECT_NEAR(low.area_frac_zero_filled, 0.25, kTol);
+  EXPECT_EQ(s.classes[kSlopeMid].area_frac_zero_filled, 0.0);
+  EXPECT_EQ(s.classes[kSlopeHigh].area_frac_zero_filled, 0.0);
   // Mid: f6 = 3 (area 2), f7 = 4 (area 1): mean 10/3, std sqrt((2/9 + 4/9) / 3) = sqrt(2/9);
   // both at >= 3 % (3 itself counts).
   const auto& mid = s.classes[kSlopeMid];
