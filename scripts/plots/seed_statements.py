@@ -109,6 +109,21 @@ def interval(lo, hi, digits=2, scale=1.0):
     return f"[{scale * lo:.{digits}f}, {scale * hi:.{digits}f}] %"
 
 
+def unmeasured(summary, classes=("low", "mid", "high")):
+    """Share of the named classes' area whose slope rows hold no patch (set to 0 by the empty-bin
+    rule, summary.json frac_area_zero_filled): none in a finished table, most in an interim one."""
+    cls = summary.get("classes", {})
+    area = sum(cls.get(c, {}).get("area_m2", 0.0) for c in classes)
+    zero = sum(cls.get(c, {}).get("area_m2", 0.0) * (cls.get(c, {}).get("frac_area_zero_filled") or 0.0)
+               for c in classes)
+    return zero / area if area > 0 else 0.0
+
+
+def unmeasured_note(share, what):
+    return (f"undecided: {100 * share:.0f} % of {what} lies in slope rows without a patch (0 by the empty-bin "
+            f"rule, not measured), which can only lower ours")
+
+
 def global_fraction(summaries):
     named = []
     for case in ("x", "y", "z"):
@@ -125,8 +140,11 @@ def global_fraction(summaries):
     ours = (f"{'; '.join(named)}; over the {len(vals)} orientations median {pct(median)}, "
             f"range {pct(vals[0])} .. {pct(vals[-1])}, "
             + (f"95 % intervals within {interval(lo, hi)}" if known else "not every orientation has a 95 % interval"))
+    gap = max((unmeasured(s) for s in summaries.values()), default=0.0)
     if math.isnan(lo):
         verdict = "undecided: no interval"
+    elif gap > 0 and not lo > 1.0:  # zeros where nothing was measured can only pull ours down
+        verdict = unmeasured_note(gap, "the surface (the largest share over the orientations)")
     elif lo <= 1.0 <= hi:
         verdict = "agrees: 1 % lies inside the orientations' 95 % intervals"
     else:
@@ -170,10 +188,13 @@ def high_slopes(summaries, patches):
     ours = (f"high class (> 30 deg) mean > 0 at 95 % in {len(positive)} of {len(with_high)} orientations "
             f"with such facets (class means {pct(means[0]) if means else '-'} .. {pct(means[-1]) if means else '-'}); "
             f"{moved} of {len(steep)} table patches above 30 deg moved grains")
+    gap = max((unmeasured(summaries[c], ("high",)) for c in with_high), default=0.0)
     if not with_high:
         verdict = "undecided: no facet above 30 deg"
     elif len(positive) == len(with_high):
         verdict = "agrees: every orientation"
+    elif gap > 0:
+        verdict = unmeasured_note(gap, "the high class's area (the largest share over the orientations)")
     else:
         missing = len(with_high) - len(positive)
         verdict = f"disagrees: {missing} orientation{'' if missing == 1 else 's'} without"
@@ -221,15 +242,18 @@ def negative(patches):
             "rule: on slopes >= 15 deg the falling patches' 95 % interval lies below the rising ones'")
 
 
-def class_share(orient, cls, seed_lo, seed_hi, statement):
+def class_share(orient, summaries, cls, seed_lo, seed_hi, statement):
     shares = sorted(100 * v[cls] for c, v in orient.items() if c.startswith("random_") and cls in v
                     and not math.isnan(v[cls]))
     if not shares:
         return (statement, "no random_<k> orientation in orientations.csv", "undecided: no data", "")
+    gap = max((unmeasured(s, (cls,)) for c, s in summaries.items() if c.startswith("random_")), default=0.0)
     median = statistics.median(shares)
     ours = (f"over {len(shares)} random orientations: median {median:.1f} %, range {shares[0]:.1f} .. "
             f"{shares[-1]:.1f} % of the class's facets at >= 3 %")
-    if shares[-1] < seed_lo:
+    if gap > 0 and not shares[0] > seed_hi:  # unmeasured zeros can only lower the shares
+        verdict = unmeasured_note(gap, f"the {cls} class's area (the largest share over the orientations)")
+    elif shares[-1] < seed_lo:
         verdict = f"disagrees: lower (at most {shares[-1]:.1f} %)"
     elif shares[0] > seed_hi:
         verdict = f"disagrees: higher (at least {shares[0]:.1f} %)"
@@ -245,8 +269,8 @@ def table(run):
     orient = read_orientations(os.path.join(run, "orientations.csv"))
     rows = [global_fraction(summaries), timing(patches), high_slopes(summaries, patches), mid_slopes(patches),
             negative(patches),
-            class_share(orient, "high", 32, 80, "32-80 % of high-slope facets at >= 3 % over 30 orientations"),
-            class_share(orient, "mid", 10, 10, "about 10 % of mid-slope facets at >= 3 % over 30 orientations")]
+            class_share(orient, summaries, "high", 32, 80, "32-80 % of high-slope facets at >= 3 % over 30 orientations"),
+            class_share(orient, summaries, "mid", 10, 10, "about 10 % of mid-slope facets at >= 3 % over 30 orientations")]
     moved = sum(p["moved_count"] > 0 for p in patches)
     lines = [f"From `{run}`: {len(patches)} patches ({moved} moved grains), "
              f"{len(summaries)} orientations. Command: `python3 scripts/plots/seed_statements.py {run}`.",

@@ -2,7 +2,8 @@
 """scripts/plots/seed_statements.py on a synthetic study run folder whose verdicts are known:
 the global fraction against 1 %, the timing share with its Wilson interval, the high class in
 every orientation, the mid-slope and negative-variation comparisons, the 30-orientation class
-shares, --doc writing between its markers, and clear refusals (no run folder, no markers).
+shares, an interim table (zero-filled class area makes the verdicts such zeros could produce undecided),
+--doc writing between its markers, and clear refusals (no run folder, no markers).
 Run by ctest as seed_statements."""
 import json
 import os
@@ -85,6 +86,30 @@ with tempfile.TemporaryDirectory() as d:
     json.dump({"global_expected_resurfacing_pct": 0.7, "classes": {}}, open(os.path.join(gap, "w", "summary.json"), "w"))
     g2 = line(subprocess.run([sys.executable, tool, gap], capture_output=True, text=True).stdout, "about 1 %")
     check("undecided: no interval" in g2, f"an orientation without an interval: {g2}")
+
+    # An interim table: the mid class's slope rows hold no patch in random_0 (its zeros are no
+    # measurement), so the verdicts that such zeros could have produced become undecided; the
+    # high class, measured everywhere, keeps its verdict.
+    zf = os.path.join(d, "interim")
+    shutil.copytree(run, zf)
+    path = os.path.join(zf, "random_0", "summary.json")
+    s0 = json.load(open(path))
+    s0["classes"]["mid"] = {"facets": 30, "area_m2": 300.0, "mean_pct": 0.0, "mean_pct_95": [0, 0],
+                            "frac_area_zero_filled": 0.5}
+    s0["classes"]["high"]["area_m2"] = 100.0
+    json.dump(s0, open(path, "w"))
+    orient_path = os.path.join(zf, "orientations.csv")
+    text = open(orient_path).read()
+    open(orient_path, "w").write(text.replace("random_1,mid,1,0.1,0.08", "random_1,mid,1,0.1,0.0")
+                                 .replace("random_2,mid,1,0.1,0.3", "random_2,mid,1,0.1,0.0"))
+    tz = subprocess.run([sys.executable, tool, zf], capture_output=True, text=True).stdout
+    gz = line(tz, "about 1 %")
+    # random_0: 150 of the 400 m^2 of its classes zero-filled: 38 %
+    check("undecided: 38 % of the surface" in gz, f"interim global: {gz}")
+    mz = line(tz, "about 10 %")
+    check("undecided: 50 % of the mid class's area" in mz and "range 0.0 .. 5.0 %" in mz, f"interim mid share: {mz}")
+    hz = line(tz, "32-80 %")
+    check("| agrees" in hz, f"interim high share (measured): {hz}")
 
     doc = os.path.join(d, "doc.md")
     open(doc, "w").write("before\n<!-- seed statements: scripts/plots/seed_statements.py -->\nOLD\n"
