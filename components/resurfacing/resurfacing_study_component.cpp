@@ -507,7 +507,16 @@ OrientationMap map_orientation(const TableRun& run, const StudyCase& c, const St
   std::snprintf(buf, sizeof buf, "%s: global expected resurfaced fraction %s (%zu patches in the table%s, %zu computed now)",
                 c.name.c_str(), format_interval(m.intervals[0]).c_str(), run.table.patches.size(),
                 run.origin == "interim" ? ": an interim table, the pilot's finished patches only" : "", run.computed);
-  m.lines.push_back(buf);
+  std::string global = buf;
+  double zero_area = 0, class_area = 0;
+  for (const auto& cs : m.summary.classes)
+    if (cs.area_m2 > 0) zero_area += cs.area_m2 * cs.area_frac_zero_filled, class_area += cs.area_m2;
+  if (zero_area > 0) {  // the global mean counts those zeros as if measured
+    std::snprintf(buf, sizeof buf, "; %.0f %% of the area in slope rows without a patch (0 there, not measured)",
+                  100 * zero_area / class_area);
+    global += buf;
+  }
+  m.lines.push_back(global);
   for (int k = 0; k < 3; ++k) {
     const auto& cs = m.summary.classes[k];
     std::snprintf(buf, sizeof buf, "%s:   %-4s slopes: mean %s, std %.3g %%, %.1f %% of facets at >= 3 %%", c.name.c_str(),

@@ -329,6 +329,12 @@ TEST(Study, FinishedOnlyGivesAnInterimTableOfTheFinishedPatchesThatALaterRunComp
     EXPECT_EQ(p.resurfaced_pct, same->resurfaced_pct);
     EXPECT_NE(p.unit_key, gone.unit_key);
   }
+  // Slope rows without a patch are 0 by the empty-bin rule: where the summary counts such area,
+  // the console line says that the global mean holds unmeasured zeros.
+  double zero_area = 0;
+  for (const auto& [name, cls] : tidesurf::read_json_file(dir + "/view/x/summary.json").at("classes").items())
+    zero_area += cls.value("area_m2", 0.0) * cls.value("frac_area_zero_filled", 0.0);
+  if (zero_area > 0) EXPECT_THAT(r.output, HasSubstr("% of the area in slope rows without a patch (0 there, not measured)"));
   const tidesurf::Json j = tidesurf::read_json_file(dir + "/view/response/response.json");
   EXPECT_TRUE(j.value("interim", false));
   EXPECT_THAT(j.at("protocol").at("interim").get<std::string>(), HasSubstr("2 of the pilot's 3 patches"));
