@@ -51,6 +51,11 @@ std::string study_yaml(const std::string& dir, const std::string& extra, bool sw
                 : "");
 }
 
+/// The three-orientation sweep with a 3-patch table kept in DIR/store.
+std::string three_patch_store_study(const std::string& dir, const std::string& file) {
+  return write(dir + "/" + file, study_yaml(dir, "    patches: 3\n    patch_store: " + dir + "/store\n", true));
+}
+
 std::string tiny_study(const std::string& dir) {
   return write(dir + "/tiny.yaml", study_yaml(dir, "    patches: 3\n", false));
 }
@@ -231,8 +236,7 @@ TEST(Study, KilledMidwayResumesRecomputingOnlyUnfinishedUnits) {
 
 TEST(Study, PatchStoreKeepsFinishedPatchesForARunInAnotherFolder) {
   const std::string dir = temp_dir("study_store");
-  const std::string scenario =
-      write(dir + "/stored.yaml", study_yaml(dir, "    patches: 3\n    patch_store: " + dir + "/store\n", true));
+  const std::string scenario = three_patch_store_study(dir, "stored.yaml");
   Result r = run("run " + scenario + " --out " + dir + "/first");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   EXPECT_THAT(r.output, HasSubstr("3 patches, 3 computed in this run"));
@@ -303,13 +307,12 @@ TEST(Study, PatchStoreKeepsFinishedPatchesForARunInAnotherFolder) {
 // sessions, viewed before it is done), marked as such, never taken as the finished table.
 TEST(Study, FinishedOnlyGivesAnInterimTableOfTheFinishedPatchesThatALaterRunCompletes) {
   const std::string dir = temp_dir("study_interim");
-  const std::string scenario =
-      write(dir + "/interim.yaml", study_yaml(dir, "    patches: 3\n    patch_store: " + dir + "/store\n", true));
+  const std::string scenario = three_patch_store_study(dir, "interim.yaml");
   // Nothing finished yet: refused, saying what to do.
-  Result r = run("run " + scenario + " --out " + dir + "/empty --set components.study.finished_only=true");
-  EXPECT_NE(r.exit_code, 0) << r.output;
-  EXPECT_THAT(r.output, HasSubstr("finished_only: none of the pilot's 3 patches is finished"));
-  r = run("run " + scenario + " --out " + dir + "/full");
+  const Result refused = run("run " + scenario + " --out " + dir + "/empty --set components.study.finished_only=true");
+  EXPECT_THAT(refused.output, HasSubstr("finished_only: none of the pilot's 3 patches is finished"));
+  EXPECT_NE(refused.exit_code, 0) << refused.output;
+  Result r = run("run " + scenario + " --out " + dir + "/full");
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto full = tidesurf::read_patches_csv(dir + "/full/response/patches.csv");
   ASSERT_EQ(full.size(), 3u);
