@@ -276,6 +276,11 @@ def table(run):
              f"{len(summaries)} orientations. Command: `python3 scripts/plots/seed_statements.py {run}`.",
              "", "| seed statement | tidesurf | verdict | how judged |", "| --- | --- | --- | --- |"]
     lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
+    response = os.path.join(run, "response", "response.json")
+    interim = os.path.isfile(response) and json.load(open(response)).get("interim", False)
+    if interim:  # finished_only: a view of a table still being computed
+        lines[0] += (" **An interim table** (finished_only: the pilot's finished patches only, most bins empty or "
+                     "borrowed from a neighbour): the verdicts below follow the rules, but are not results.")
     return "\n".join(lines) + "\n"
 
 

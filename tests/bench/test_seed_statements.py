@@ -102,7 +102,10 @@ with tempfile.TemporaryDirectory() as d:
     text = open(orient_path).read()
     open(orient_path, "w").write(text.replace("random_1,mid,1,0.1,0.08", "random_1,mid,1,0.1,0.0")
                                  .replace("random_2,mid,1,0.1,0.3", "random_2,mid,1,0.1,0.0"))
+    json.dump({"interim": True}, open(os.path.join(zf, "response", "response.json"), "w"))
     tz = subprocess.run([sys.executable, tool, zf], capture_output=True, text=True).stdout
+    check("**An interim table**" in tz.splitlines()[0], f"interim header: {tz.splitlines()[0]}")
+    check("interim" not in t.splitlines()[0], "a run without response.json is not called interim")
     gz = line(tz, "about 1 %")
     # random_0: 150 of the 400 m^2 of its classes zero-filled: 38 %
     check("undecided: 38 % of the surface" in gz, f"interim global: {gz}")
