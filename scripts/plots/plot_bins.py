@@ -13,7 +13,9 @@ Needs python3, numpy and matplotlib (Debian: python3-matplotlib); nothing else.
 """
 import argparse
 import csv
+import json
 import math
+import os
 import sys
 
 import matplotlib
@@ -88,7 +90,10 @@ def main():
     ax.set_xlabel("initial slope (deg)")
     ax.set_ylabel("slope variation (deg)")
     total = int(count.sum())
-    ax.set_title(f"{a.title} ({total} patches)")
+    # A table still being computed (study.resurfacing finished_only) says so in its picture too.
+    response = os.path.join(os.path.dirname(os.path.abspath(a.bins_csv)), "response.json")
+    interim = os.path.isfile(response) and json.load(open(response)).get("interim", False)
+    ax.set_title(f"{a.title} ({total} patches{', an interim table' if interim else ''})")
     fig.savefig(a.out_png, dpi=120)
     print(f"plot_bins: wrote {a.out_png}")
 
