@@ -209,7 +209,7 @@ ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slo
   s.facet_se_pct.assign(n, std::nan(""));
   s.facet_class.assign(n, -1);
   s.facet_bin.assign(n, -1);
-  double weighted = 0.0;
+  double weighted = 0.0, zero_area = 0.0;
   std::vector<char> zero_filled(n, 0);
   for (std::size_t f = 0; f < n; ++f) {
     s.facet_class[f] = slope_class(slope[f], opt);
@@ -226,6 +226,7 @@ ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slo
     s.from_neighbour += source[k] == 1;
     s.zero_filled += source[k] == 2;
     zero_filled[f] = source[k] == 2;
+    if (zero_filled[f]) zero_area += area[f];
     s.facet_pct[f] = value[k];
     s.facet_se_pct[f] = value_se[k];
     s.facet_bin[f] = static_cast<int>(k);
@@ -233,6 +234,7 @@ ResurfacingSummary extrapolate(const BinTable& t, const std::vector<double>& slo
     weighted += area[f] * value[k];
   }
   s.global_expected_resurfacing_pct = s.area_m2 > 0.0 ? weighted / s.area_m2 : std::nan("");
+  s.area_frac_zero_filled = s.area_m2 > 0.0 ? zero_area / s.area_m2 : 0.0;
 
   // Per class: area-weighted mean, then the area-weighted spread about it (two passes).
   for (int c = 0; c < 3; ++c) {
@@ -282,6 +284,7 @@ Json ResurfacingSummary::to_json() const {
   j["clamped_facets"] = clamped;
   j["facets_from_neighbour_bin"] = from_neighbour;
   j["facets_zero_filled"] = zero_filled;
+  j["frac_area_zero_filled"] = area_frac_zero_filled;
   Json cls = Json::object();
   for (int c = 0; c < 3; ++c) {
     const ClassSummary& x = classes[c];

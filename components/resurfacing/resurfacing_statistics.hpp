@@ -113,6 +113,7 @@ struct ResurfacingSummary {
   std::size_t clamped = 0;        ///< facets outside the bin grid, clamped to edge bins
   std::size_t from_neighbour = 0; ///< facets whose bin was empty and borrowed a neighbour
   std::size_t zero_filled = 0;    ///< facets whose whole slope row was empty (set to 0)
+  double area_frac_zero_filled = 0.0;  ///< their share of area_m2 (the global mean counts them as 0)
   /// {"global_expected_resurfacing_pct", "global_expected_resurfaced_fraction", "classes":
   ///  {"low": {...}, ...}, "facets", "lofting_facets", ...}; NaN becomes null.
   Json to_json() const;

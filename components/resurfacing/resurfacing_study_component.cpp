@@ -252,16 +252,23 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
     }
     std::vector<std::string> keys(units.size());
     for (std::size_t u = 0; u < units.size(); ++u) keys[u] = unit_key(spec_of(units[u]), history.at(units[u]));
+    // A unit is finished when the store or the run folder holds its result for these inputs
+    // (both lambdas read `units` and `keys` as they are when called).
+    auto result_of = [&](std::size_t u, PatchUnitResult* res) {
+      return find_finished_patch(set.patch_store, case_of(units[u]), spec_of(units[u]), keys[u], res);
+    };
+    auto finished = [&](std::size_t u) {
+      PatchUnitResult done;
+      return result_of(u, &done);
+    };
     if (set.finished_only) {  // keep the drawn units already finished, in draw order; run none
       std::vector<std::size_t> kept_units;
       std::vector<std::string> kept_keys;
-      for (std::size_t u = 0; u < units.size(); ++u) {
-        PatchUnitResult done;
-        if (find_finished_patch(set.patch_store, case_of(units[u]), spec_of(units[u]), keys[u], &done)) {
+      for (std::size_t u = 0; u < units.size(); ++u)
+        if (finished(u)) {
           kept_units.push_back(units[u]);
           kept_keys.push_back(keys[u]);
         }
-      }
       log("response table, interim (finished_only): " + std::to_string(kept_units.size()) + " of the pilot's " +
           std::to_string(units.size()) + " patches are finished; none is computed, the adaptive round waits for the "
           "whole pilot");
@@ -273,14 +280,6 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
       keys = kept_keys;
     }
     rounds.push_back(units.size());
-    // A unit is finished when the store or the run folder holds its result for these inputs.
-    auto result_of = [&](std::size_t u, PatchUnitResult* res) {
-      return find_finished_patch(set.patch_store, case_of(units[u]), spec_of(units[u]), keys[u], res);
-    };
-    auto finished = [&](std::size_t u) {
-      PatchUnitResult done;
-      return result_of(u, &done);
-    };
     // With shared tilted beds, the first unit of each group runs before the others of it.
     std::vector<Vec3> a0(units.size());
     for (std::size_t u = 0; u < units.size(); ++u) a0[u] = history.at(units[u]).a.front();
@@ -508,12 +507,9 @@ OrientationMap map_orientation(const TableRun& run, const StudyCase& c, const St
                 c.name.c_str(), format_interval(m.intervals[0]).c_str(), run.table.patches.size(),
                 run.origin == "interim" ? ": an interim table, the pilot's finished patches only" : "", run.computed);
   std::string global = buf;
-  double zero_area = 0, class_area = 0;
-  for (const auto& cs : m.summary.classes)
-    if (cs.area_m2 > 0) zero_area += cs.area_m2 * cs.area_frac_zero_filled, class_area += cs.area_m2;
-  if (zero_area > 0) {  // the global mean counts those zeros as if measured
+  if (m.summary.area_frac_zero_filled > 0) {  // the global mean counts those zeros as if measured
     std::snprintf(buf, sizeof buf, "; %.0f %% of the area in slope rows without a patch (0 there, not measured)",
-                  100 * zero_area / class_area);
+                  100 * m.summary.area_frac_zero_filled);
     global += buf;
   }
   m.lines.push_back(global);

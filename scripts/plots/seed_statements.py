@@ -109,14 +109,10 @@ def interval(lo, hi, digits=2, scale=1.0):
     return f"[{scale * lo:.{digits}f}, {scale * hi:.{digits}f}] %"
 
 
-def unmeasured(summary, classes=("low", "mid", "high")):
-    """Share of the named classes' area whose slope rows hold no patch (set to 0 by the empty-bin
-    rule, summary.json frac_area_zero_filled): none in a finished table, most in an interim one."""
-    cls = summary.get("classes", {})
-    area = sum(cls.get(c, {}).get("area_m2", 0.0) for c in classes)
-    zero = sum(cls.get(c, {}).get("area_m2", 0.0) * (cls.get(c, {}).get("frac_area_zero_filled") or 0.0)
-               for c in classes)
-    return zero / area if area > 0 else 0.0
+def unmeasured(summary, cls):
+    """Share of a class's area whose slope rows hold no patch (set to 0 by the empty-bin rule,
+    summary.json frac_area_zero_filled): none in a finished table, most in an interim one."""
+    return summary.get("classes", {}).get(cls, {}).get("frac_area_zero_filled") or 0.0
 
 
 def unmeasured_note(share, what):
@@ -140,7 +136,7 @@ def global_fraction(summaries):
     ours = (f"{'; '.join(named)}; over the {len(vals)} orientations median {pct(median)}, "
             f"range {pct(vals[0])} .. {pct(vals[-1])}, "
             + (f"95 % intervals within {interval(lo, hi)}" if known else "not every orientation has a 95 % interval"))
-    gap = max((unmeasured(s) for s in summaries.values()), default=0.0)
+    gap = max((s.get("frac_area_zero_filled") or 0.0 for s in summaries.values()), default=0.0)
     if math.isnan(lo):
         verdict = "undecided: no interval"
     elif gap > 0 and not lo > 1.0:  # zeros where nothing was measured can only pull ours down
@@ -188,7 +184,7 @@ def high_slopes(summaries, patches):
     ours = (f"high class (> 30 deg) mean > 0 at 95 % in {len(positive)} of {len(with_high)} orientations "
             f"with such facets (class means {pct(means[0]) if means else '-'} .. {pct(means[-1]) if means else '-'}); "
             f"{moved} of {len(steep)} table patches above 30 deg moved grains")
-    gap = max((unmeasured(summaries[c], ("high",)) for c in with_high), default=0.0)
+    gap = max((unmeasured(summaries[c], "high") for c in with_high), default=0.0)
     if not with_high:
         verdict = "undecided: no facet above 30 deg"
     elif len(positive) == len(with_high):
@@ -247,7 +243,7 @@ def class_share(orient, summaries, cls, seed_lo, seed_hi, statement):
                     and not math.isnan(v[cls]))
     if not shares:
         return (statement, "no random_<k> orientation in orientations.csv", "undecided: no data", "")
-    gap = max((unmeasured(s, (cls,)) for c, s in summaries.items() if c.startswith("random_")), default=0.0)
+    gap = max((unmeasured(s, cls) for c, s in summaries.items() if c.startswith("random_")), default=0.0)
     median = statistics.median(shares)
     ours = (f"over {len(shares)} random orientations: median {median:.1f} %, range {shares[0]:.1f} .. "
             f"{shares[-1]:.1f} % of the class's facets at >= 3 %")

@@ -97,6 +97,7 @@ with tempfile.TemporaryDirectory() as d:
     s0["classes"]["mid"] = {"facets": 30, "area_m2": 300.0, "mean_pct": 0.0, "mean_pct_95": [0, 0],
                             "frac_area_zero_filled": 0.5}
     s0["classes"]["high"]["area_m2"] = 100.0
+    s0["frac_area_zero_filled"] = 150.0 / 400.0  # the whole surface's share, as extrapolate writes it
     json.dump(s0, open(path, "w"))
     orient_path = os.path.join(zf, "orientations.csv")
     text = open(orient_path).read()
@@ -107,7 +108,7 @@ with tempfile.TemporaryDirectory() as d:
     check("**An interim table**" in tz.splitlines()[0], f"interim header: {tz.splitlines()[0]}")
     check("interim" not in t.splitlines()[0], "a run without response.json is not called interim")
     gz = line(tz, "about 1 %")
-    # random_0: 150 of the 400 m^2 of its classes zero-filled: 38 %
+    # random_0: 150 of its 400 m^2 zero-filled: 38 %
     check("undecided: 38 % of the surface" in gz, f"interim global: {gz}")
     mz = line(tz, "about 10 %")
     check("undecided: 50 % of the mid class's area" in mz and "range 0.0 .. 5.0 %" in mz, f"interim mid share: {mz}")

@@ -334,10 +334,7 @@ TEST(Study, FinishedOnlyGivesAnInterimTableOfTheFinishedPatchesThatALaterRunComp
   }
   // Slope rows without a patch are 0 by the empty-bin rule: where the summary counts such area,
   // the console line says that the global mean holds unmeasured zeros.
-  double zero_area = 0;
-  for (const auto& [name, cls] : tidesurf::read_json_file(dir + "/view/x/summary.json").at("classes").items())
-    zero_area += cls.value("area_m2", 0.0) * cls.value("frac_area_zero_filled", 0.0);
-  if (zero_area > 0) EXPECT_THAT(r.output, HasSubstr("% of the area in slope rows without a patch (0 there, not measured)"));
+  if (tidesurf::read_json_file(dir + "/view/x/summary.json").value("frac_area_zero_filled", 0.0) > 0) EXPECT_THAT(r.output, HasSubstr("% of the area in slope rows without a patch (0 there, not measured)"));
   const tidesurf::Json j = tidesurf::read_json_file(dir + "/view/response/response.json");
   EXPECT_TRUE(j.value("interim", false));
   EXPECT_THAT(j.at("protocol").at("interim").get<std::string>(), HasSubstr("2 of the pilot's 3 patches"));

@@ -133,6 +133,7 @@ TEST(ResurfacingStatistics, ExtrapolationAndClassFigures) {
   EXPECT_EQ(s.clamped, 2u);
   EXPECT_EQ(s.from_neighbour, 2u);
   EXPECT_EQ(s.zero_filled, 1u);
+  EXPECT_NEAR(s.area_frac_zero_filled, 1.0 / 11.0, kTol);  // f4: 1 of the 11 m^2
   // Low: f0 f3 f4 f9 = 2, 2, 0, 2 (areas 1): mean 1.5, std sqrt((3 * 0.25 + 2.25) / 4).
   const auto& low = s.classes[kSlopeLow];
   EXPECT_EQ(low.facets, 4u);
