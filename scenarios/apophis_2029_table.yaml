@@ -5,10 +5,10 @@
 # encounter) and, of the shortcuts, only those whose difference from the full computation lay
 # within the bed-to-bed spread on near-failure beds (5 seeds; docs/accuracy-vs-speed.md):
 #   - 4 x 4 m patches of 1785 grains instead of the seed's 8 x 8 m (7141): 4 m beds under the
-#     8 m drive resurfaced 2.54 +- 3.46 % (5 beds) against 8 m beds' 3.18 +- 1.84 % (4 beds,
-#     Welch t -0.4; 3.81 +- 1.65 on the 3 of the switch, t -0.7): within the spread by the rule,
-#     provisional while 8 m bed 5 runs; the 4 m mean is the lower one, by a fifth, which the
-#     table's docs carry as a possible bias);
+#     8 m drive resurfaced 2.54 +- 3.46 % (5 beds) against 8 m beds' 2.79 +- 1.82 % (5 beds,
+#     Welch t -0.1; 3.81 +- 1.65 on the 3 of the switch, t -0.7): within the spread by the rule
+#     on all five seeds; the difference's 95 % interval (-4.5 to +4.0 %) is wide, which the
+#     table's docs carry;
 #   - the active set (dem.patch's default): -0.57 +- 1.46 % against the full runs (5 beds, paired);
 #   - five beds (bed_seeds: 5, the validation's beds 1-5): one bed would put its own bias
 #     (0.13-8.41 % across the five under one drive) into every bin.
