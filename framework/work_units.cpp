@@ -72,7 +72,7 @@ WorkUnitsReport run_work_units(std::size_t count, const std::function<bool(std::
       if (busy[w]) running.push_back(std::chrono::duration<double>(now - started[w]).count());
     const bool measured = done > 0;
     double unit = measured ? finished_wall / done : o.unit_seconds;
-    std::string basis = measured ? "mean of " + std::to_string(done) + " finished" : "estimated";
+    std::string basis = measured ? "mean of " + std::to_string(done) + " finished" : o.unit_basis;
     // A unit running longer than that shows the units are slower now (a busier machine): the
     // longest running one is the better guess.
     for (double e : running)

@@ -22,6 +22,7 @@ struct WorkUnitsOptions {
   /// progress line's time left until the first unit has finished, then the finished units'
   /// mean takes over (either raised to the longest running unit's time so far).
   double unit_seconds = 0;
+  std::string unit_basis = "estimated";  ///< where unit_seconds comes from, for the progress line
   /// Called once before the first unit of this rank runs (e.g. build a shared bed), with a
   /// progress callback for its own lines; skipped when this rank has nothing to run.
   std::function<void(const std::function<void(const std::string&)>& progress)> before_first;

@@ -1,8 +1,11 @@
-# Apophis 2029, the whole two-stage pipeline, reduced to finish in under 30 minutes on a
-# 2-core machine: dynamics for the three representative orientations, then one response table
-# of small DEM patches drawn from the facets of all three, mapped onto each orientation.
-#   scripts/tidesurf run scenarios/apophis_2029_quick.yaml
-# Writes out/apophis_2029_quick/response/ (patches.csv, bins.csv, response.json, units/...),
+# Apophis 2029, the whole two-stage pipeline computed live, reduced to finish in under 30 minutes
+# on a 2-core machine: dynamics for the three representative orientations, then one response
+# table of small DEM patches drawn from the facets of all three, mapped onto each orientation.
+# A pipeline check: its patches are too small for the percentages to mean much (the README
+# default, apophis_2029_quick.yaml, maps the table computed with the default patch instead).
+# Until 12-21 this was apophis_2029_quick.yaml; docs/performance.md's "quick study" rows are it.
+#   scripts/tidesurf run scenarios/apophis_2029_reduced.yaml
+# Writes out/apophis_2029_reduced/response/ (patches.csv, bins.csv, response.json, units/...),
 # <x|y|z>/ (surface.vtp with expected_resurfacing_pct and expected_resurfacing_se_pct,
 # summary.json with 95 % intervals, resurfacing_map.png) and, across the three,
 # orientations.csv/png, surface.vtp (probability of >= 3 % per facet) and
@@ -18,7 +21,7 @@
 #     seed's own (seed_table, dt 7.2 ms; until 12-20 the quick had the overlap rule at 0.002 m/s,
 #     dt ~4 ms). The reductions' effects: docs/accuracy-vs-speed.md.
 scenario:
-  name: apophis_2029_quick
+  name: apophis_2029_reduced
   description: Reduced tidal resurfacing study of Apophis (3 orientations, one table of 48 small patches).
 
 time:

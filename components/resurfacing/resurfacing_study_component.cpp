@@ -133,6 +133,7 @@ struct TableRun {
   ResponseTable table;
   std::size_t computed = 0;  ///< patches computed in this run (0: found or named)
   std::string origin;        ///< "computed", "found", "named", "interim"
+  bool interim = false;      ///< a view of a table still being computed (finished_only, or named and so marked)
 };
 
 /// A unit of the table: pool facet of some case.
@@ -152,6 +153,12 @@ WorkUnitsOptions units_options(const std::string& label, int threads, const RunC
   return wo;
 }
 
+/// What an interim table's response.json says it holds (the counts), for the console.
+std::string interim_text(const Json& provenance) {
+  const Json protocol = provenance.value("protocol", Json::object());
+  return protocol.value("interim", std::string("the pilot's finished patches only"));
+}
+
 Json dem_json(const std::vector<std::pair<std::string, std::string>>& dem) {
   Json j = Json::object();
   for (const auto& [k, v] : dem) j[k] = v;
@@ -165,8 +172,10 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
   if (params.has("response_table")) {
     run.table = load_response_table(params.string("response_table"), dem);
     run.origin = "named";
+    run.interim = run.table.provenance.value("interim", false);  // a committed view of a table being built
     log("response table " + run.table.dir + " (named by the scenario, DEM digest " + run.table.digest + "): " +
-        std::to_string(run.table.patches.size()) + " patches, 0 computed");
+        std::to_string(run.table.patches.size()) + " patches, 0 computed" +
+        (run.interim ? "; an interim table (" + interim_text(run.table.provenance) + ")" : ""));
     return run;
   }
   const std::string dir = root + "/response";
@@ -304,6 +313,17 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
       WorkUnitsOptions wo = units_options("study", set.threads, ctx);
       // The time left before a unit has finished: a unit of the second batch reuses a tilted bed.
       wo.unit_seconds = batches.size() > 1 && b == 1 ? cost.encounter_core_s() : cost.patch_core_s();
+      // A table built across sessions has measured units already: their mean wall is the better guess.
+      double stored_wall = 0;
+      std::size_t stored = 0;
+      for (std::size_t u : batch) {
+        PatchUnitResult res;
+        if (result_of(u, &res) && res.wall_s > 0) stored_wall += res.wall_s, ++stored;
+      }
+      if (stored > 0) {
+        wo.unit_seconds = stored_wall / static_cast<double>(stored);
+        wo.unit_basis = "mean of " + std::to_string(stored) + " finished earlier";
+      }
       wo.before_first = [&](const std::function<void(const std::string&)>& progress) {
         dem::ensure_bed(protocol, dir + "/units", nullptr, log, progress);
       };
@@ -343,6 +363,7 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
     }
   }
   run.origin = set.finished_only ? "interim" : "computed";
+  run.interim = set.finished_only;
   run.table.dir = dir;
   run.table.digest = dem_digest(dem);
   run.table.patches = patches;
@@ -505,7 +526,7 @@ OrientationMap map_orientation(const TableRun& run, const StudyCase& c, const St
   char buf[400];
   std::snprintf(buf, sizeof buf, "%s: global expected resurfaced fraction %s (%zu patches in the table%s, %zu computed now)",
                 c.name.c_str(), format_interval(m.intervals[0]).c_str(), run.table.patches.size(),
-                run.origin == "interim" ? ": an interim table, the pilot's finished patches only" : "", run.computed);
+                run.interim ? ": an interim table, the pilot's finished patches only" : "", run.computed);
   std::string global = buf;
   if (m.summary.area_frac_zero_filled > 0) {  // the global mean counts those zeros as if measured
     std::snprintf(buf, sizeof buf, "; %.0f %% of the area in slope rows without a patch (0 there, not measured)",
@@ -538,6 +559,7 @@ OrientationMap map_orientation(const TableRun& run, const StudyCase& c, const St
   t["dem_digest"] = run.table.digest;
   t["folder"] = fs::absolute(run.table.dir).lexically_normal().string();
   t["origin"] = run.origin;
+  t["interim"] = run.interim;
   t["patches"] = run.table.patches.size();
   t["patches_computed_in_this_run"] = run.computed;
   Json& b = s["binning"];
@@ -816,19 +838,53 @@ void ResurfacingStudy::after_sweep(const SweepOutcome& o) {
 
 std::vector<std::string> ResurfacingStudy::plan(const std::vector<int>& cores) const {
   const std::string dir = (ctx_.shared_dir.empty() ? ctx_.out_dir : ctx_.shared_dir) + "/response";
-  if (params_.has("response_table"))
-    return {"response table named (" + params_.string("response_table") + "): 0 patches to compute"};
+  if (params_.has("response_table")) {
+    std::vector<std::string> named{"response table named (" + params_.string("response_table") + "): 0 patches to compute"};
+    const long checks = params_.integer("spot_checks");
+    if (checks > 0) {  // their cost from the table's own measured patches
+      const ResponseTable t = load_response_table(params_.string("response_table"), dem_parameters(params_));
+      double wall = 0;
+      std::size_t timed = 0;
+      for (const auto& p : t.patches)
+        if (p.wall_s > 0) wall += p.wall_s, ++timed;
+      const int at_once = std::max(1, std::min<int>(settings_of(params_).threads, static_cast<int>(checks)));
+      char buf[300];
+      if (timed > 0)
+        std::snprintf(buf, sizeof buf, "spot checks: up to %ld of its patches rerun live, ~%.1f min each on one core (the "
+                      "mean of the table's %zu), ~%.0f min of wall %d at a time", checks, wall / timed / 60, timed,
+                      std::ceil(double(checks) / at_once) * wall / timed / 60, at_once);
+      else
+        std::snprintf(buf, sizeof buf, "spot checks: up to %ld of its patches rerun live (the table gives no wall time)", checks);
+      named.push_back(buf);
+    }
+    return named;
+  }
   std::vector<std::string> lines;
   if (response_table_exists(dir))
     lines.push_back("a table is in " + dir + ": a run computes 0 patches if its DEM digest is this scenario's "
                     "(else it is refused); the estimate is for computing it anew");
   const StudySettings set = settings_of(params_);
   if (!set.patch_store.empty() && fs::is_directory(set.patch_store)) {
-    std::size_t stored = 0;
-    for (const auto& e : fs::recursive_directory_iterator(set.patch_store))
-      stored += e.path().filename() == "result.json";
-    lines.push_back("patch store " + set.patch_store + ": " + std::to_string(stored) +
-                    " finished patches; a run skips those drawn again with the same inputs (not subtracted below)");
+    std::size_t stored = 0, timed = 0;
+    double wall = 0;  // their measured wall, beside the model's estimate below
+    for (const auto& e : fs::recursive_directory_iterator(set.patch_store)) {
+      if (e.path().filename() != "result.json") continue;
+      ++stored;
+      try {
+        const double w = read_json_file(e.path().string()).value("wall_time_s", 0.0);
+        if (w > 0) wall += w, ++timed;
+      } catch (const std::exception&) {  // an unreadable result is recomputed by the run; not counted here
+      }
+    }
+    std::string line = "patch store " + set.patch_store + ": " + std::to_string(stored) +
+                       " finished patches; a run skips those drawn again with the same inputs (not subtracted below)";
+    if (timed > 0) {
+      char buf[160];
+      std::snprintf(buf, sizeof buf, "; their measured wall: %.1f min per patch on one core (mean of %zu)",
+                    wall / timed / 60, timed);
+      line += buf;
+    }
+    lines.push_back(line);
   }
   const dem::PatchProtocol protocol = patch_protocol_from(params_, dir);  // cache_dir as the run has it
   TablePlan plan;

@@ -6,7 +6,8 @@ by a rule written in the table (issue 16 item 3; docs/results-apophis.md).
     python3 scripts/plots/seed_statements.py RUN_DIR [--doc FILE | --out FILE]
 
 RUN_DIR is the output folder of a study sweep (scenarios/apophis_2029_table.yaml): it holds
-response/patches.csv (one row per DEM patch), <case>/summary.json (one per orientation) and
+response/patches.csv (one row per DEM patch; for a run that named a committed table, the
+table folder its summaries name), <case>/summary.json (one per orientation) and
 orientations.csv (per-orientation class statistics). Cases named random_<k> are the seed's 30
 random orientations. --doc writes the table into FILE between the lines
 "<!-- seed statements: scripts/plots/seed_statements.py -->" and
@@ -259,20 +260,36 @@ def class_share(orient, summaries, cls, seed_lo, seed_hi, statement):
     return (statement, ours, verdict, f"rule: agrees when our range over the orientations meets {rng}")
 
 
+def table_folder(run, summaries):
+    """The response table the run mapped: its own response/, or the one a scenario named
+    (study.resurfacing response_table; every summary.json gives its folder)."""
+    own = os.path.join(run, "response")
+    if os.path.isfile(os.path.join(own, "patches.csv")):
+        return own
+    folders = {s.get("response_table", {}).get("folder") for s in summaries.values()} - {None}
+    if len(folders) == 1:
+        return folders.pop()
+    fail(f"{run}: no response/patches.csv and the summaries name {len(folders)} table folders, not one")
+
+
 def table(run):
-    patches = read_patches(os.path.join(run, "response", "patches.csv"))
+    if not os.path.isdir(run):
+        fail(f"{run}: no such folder (RUN_DIR must be a study run folder)")
     summaries = read_summaries(run)
+    folder = table_folder(run, summaries)
+    patches = read_patches(os.path.join(folder, "patches.csv"))
     orient = read_orientations(os.path.join(run, "orientations.csv"))
     rows = [global_fraction(summaries), timing(patches), high_slopes(summaries, patches), mid_slopes(patches),
             negative(patches),
             class_share(orient, summaries, "high", 32, 80, "32-80 % of high-slope facets at >= 3 % over 30 orientations"),
             class_share(orient, summaries, "mid", 10, 10, "about 10 % of mid-slope facets at >= 3 % over 30 orientations")]
     moved = sum(p["moved_count"] > 0 for p in patches)
-    lines = [f"From `{run}`: {len(patches)} patches ({moved} moved grains), "
+    named = "" if folder == os.path.join(run, "response") else f" (the table of `{folder}`)"
+    lines = [f"From `{run}`{named}: {len(patches)} patches ({moved} moved grains), "
              f"{len(summaries)} orientations. Command: `python3 scripts/plots/seed_statements.py {run}`.",
              "", "| seed statement | tidesurf | verdict | how judged |", "| --- | --- | --- | --- |"]
     lines += [f"| {a} | {b} | {c} | {d} |" for a, b, c, d in rows]
-    response = os.path.join(run, "response", "response.json")
+    response = os.path.join(folder, "response.json")
     interim = os.path.isfile(response) and json.load(open(response)).get("interim", False)
     if interim:  # finished_only: a view of a table still being computed
         lines[0] += (" **An interim table** (finished_only: the pilot's finished patches only, most bins empty or "

@@ -2,7 +2,7 @@
 """scripts/plots/seed_statements.py on a synthetic study run folder whose verdicts are known:
 the global fraction against 1 %, the timing share with its Wilson interval, the high class in
 every orientation, the mid-slope and negative-variation comparisons, the 30-orientation class
-shares, an interim table (zero-filled class area makes the verdicts such zeros could produce undecided),
+shares, a run that named a committed table, an interim table (zero-filled class area makes the verdicts such zeros could produce undecided),
 --doc writing between its markers, and clear refusals (no run folder, no markers).
 Run by ctest as seed_statements."""
 import json
@@ -115,6 +115,23 @@ with tempfile.TemporaryDirectory() as d:
     hz = line(tz, "32-80 %")
     check("| agrees" in hz, f"interim high share (measured): {hz}")
 
+    # A run that named a committed table (study.resurfacing response_table): no response/ of its
+    # own, the table found through the folder its summaries name, and that table's interim mark.
+    named = os.path.join(d, "named")
+    shutil.copytree(zf, named)
+    committed = os.path.join(d, "committed_table")
+    shutil.move(os.path.join(named, "response"), committed)
+    for path in __import__("glob").glob(os.path.join(named, "*", "summary.json")):
+        s = json.load(open(path))
+        s["response_table"] = {"folder": committed}
+        json.dump(s, open(path, "w"))
+    tn = subprocess.run([sys.executable, tool, named], capture_output=True, text=True)
+    check(tn.returncode == 0, f"named table: exit {tn.returncode}: {tn.stderr}")
+    head = tn.stdout.splitlines()[0] if tn.stdout else ""
+    check(f"(the table of `{committed}`)" in head and "27 patches" in head and "**An interim table**" in head,
+          f"named table header: {head}")
+    check(line(tn.stdout, "about 1 %") == gz, "a named table gives the verdicts of the same table in the run folder")
+
     doc = os.path.join(d, "doc.md")
     open(doc, "w").write("before\n<!-- seed statements: scripts/plots/seed_statements.py -->\nOLD\n"
                          "<!-- end of the seed statements -->\nafter\n")
@@ -129,7 +146,7 @@ with tempfile.TemporaryDirectory() as d:
     w = subprocess.run([sys.executable, tool, run, "--doc", doc], capture_output=True, text=True)
     check(w.returncode != 0 and "needs the lines" in w.stderr, f"--doc without markers: {w.stderr}")
     w = subprocess.run([sys.executable, tool, os.path.join(d, "nothing")], capture_output=True, text=True)
-    check(w.returncode != 0 and "no such file" in w.stderr and "Traceback" not in w.stderr,
+    check(w.returncode != 0 and "no such folder" in w.stderr and "Traceback" not in w.stderr,
           f"missing run folder: {w.stderr}")
 
 if failures:

@@ -341,6 +341,15 @@ TEST(Study, FinishedOnlyGivesAnInterimTableOfTheFinishedPatchesThatALaterRunComp
   EXPECT_FALSE(std::filesystem::exists(dir + "/view/response/units/" + gone.orientation + "/patch_" +
                                        std::to_string(gone.facet) + "/result.json"))
       << "finished_only computed a patch";
+  // A scenario naming that interim table (as the README default names the committed one) says it
+  // is interim wherever it prints the table's numbers, and the seed's statements find the table.
+  r = run("run " + scenario + " --out " + dir + "/named --set components.study.response_table=" + dir + "/view/response");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_THAT(r.output, HasSubstr("0 computed; an interim table (finished_only: 2 of the pilot's 3 patches"));
+  EXPECT_THAT(r.output, HasSubstr("an interim table, the pilot's finished patches only, 0 computed now"));
+  EXPECT_TRUE(tidesurf::read_json_file(dir + "/named/x/summary.json").at("response_table").value("interim", false));
+  if (!tidesurf::find_plot_python("").empty())
+    EXPECT_THAT(read(dir + "/named/seed_statements.md"), HasSubstr("**An interim table**"));
   // The same folder without finished_only: the interim table is not taken; the missing patch is
   // computed (the same bits as before) and the table is whole.
   r = run("run " + scenario + " --out " + dir + "/view");

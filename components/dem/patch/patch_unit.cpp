@@ -14,6 +14,7 @@
 #include "framework/digest.hpp"
 #include "framework/json.hpp"
 #include "framework/pvd.hpp"
+#include "framework/runner.hpp"
 
 namespace tidesurf {
 
@@ -195,6 +196,7 @@ PatchUnitResult run_patch_unit(const PatchUnitSpec& spec, const FacetHistory& hi
   bed["note"] = run.bed.steps > 0 ? "built in this run" : "measured on the cached bed (built by an earlier run)";
   j["notes"] = run.notes;
   j["wall_time_s"] = result.wall_s;
+  j["engine"] = version_string();  // provenance of a table built across sessions (not part of the key)
   j["inputs_key"] = key;  // a rerun reuses this result only for the same inputs
   write_file_atomic(dir + "/result.json", json_text(j));
   return result;
