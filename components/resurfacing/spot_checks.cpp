@@ -62,7 +62,10 @@ std::string spot_check_line(const SpotCheck& s) {
   if (!s.ran) return line + "not rerun: " + s.why_not + "; table " + fmt("%.4g", p.resurfaced_pct) + " %, " + bin;
   const bool same = s.live_resurfaced_pct == p.resurfaced_pct && s.live_moved == p.moved;
   const std::string verdict = !s.same_inputs ? ", from other inputs than the table's patch (its drive or parameters changed)"
-                              : same         ? ", the same"
+                              : same && p.moved == 0
+                                  ? ", the same (no grain moved in either: this checks the inputs and the determinism, "
+                                    "not grain motion)"
+                              : same ? ", the same"
                                              : ", DIFFERENT from the table's result for the same inputs";
   return line + "live " + fmt("%.4g", s.live_resurfaced_pct) + " % (" + std::to_string(s.live_moved) +
          " grains moved, " + fmt("%.0f", s.live_wall_s) + " s), table " + fmt("%.4g", p.resurfaced_pct) + " % (" +

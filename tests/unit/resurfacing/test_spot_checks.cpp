@@ -8,6 +8,7 @@
 
 using namespace tidesurf;
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 namespace {
 
@@ -64,6 +65,10 @@ TEST(SpotChecks, TheLineAndTheCsvSayWhetherTheLiveRerunGaveTheTablesBits) {
   SpotCheck e = c;
   e.same_inputs = false;
   EXPECT_THAT(spot_check_line(e), HasSubstr("from other inputs than the table's patch"));
+  SpotCheck z = c;  // equal zeros say nothing about grain motion, and the line says so
+  z.patch.moved = 0, z.patch.resurfaced_pct = 0, z.live_moved = 0, z.live_resurfaced_pct = 0;
+  EXPECT_THAT(spot_check_line(z), HasSubstr("the same (no grain moved in either: this checks the inputs and the determinism"));
+  EXPECT_THAT(spot_check_line(c), Not(HasSubstr("no grain moved")));
   SpotCheck n = c;
   n.ran = false, n.why_not = "its orientation 'q' is not among this run's, for now";
   EXPECT_THAT(spot_check_line(n), HasSubstr("not rerun: its orientation 'q'"));
