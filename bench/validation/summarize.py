@@ -101,7 +101,11 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
         moved = " / ".join(f'{rows[s]["moved"]} ({rows[s]["counted"]})' for s in seeds)
         per = " / ".join(f"{p:.2f}" for p in pct)
         m, s = mean_sd(pct)
-        wall = sum(float(rows[s]["wall_s"]) for s in seeds) / len(seeds)
+        # A run resumed from a checkpoint has no whole wall time (wall_s left empty): not counted.
+        walls = [float(rows[x]["wall_s"]) for x in seeds if rows[x]["wall_s"]]
+        wall = f"{sum(walls) / len(walls):.0f}" if walls else "-"
+        if walls and len(walls) < len(seeds):
+            wall += f" ({len(walls)} of {len(seeds)} seeds)"
         diff_txt, verdict = "-", "-"
         if v == "half_box" and len(seeds) >= 2 and len(full) >= 2 and not math.isnan(full_sd):
             # A half box of seed k is another pour than the full box of seed k: no pairs. The
@@ -134,7 +138,7 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
             few = [x for x in seeds if int(rows[x]["moved"]) < 10]
             if few:
                 verdict = "moved < 10 on seed " + ", ".join(few)
-        print(f"| {v} | {','.join(seeds)} | {moved} | {per} | {fmt(m, s)} | {diff_txt} | {verdict} | {wall:.0f} |", file=out)
+        print(f"| {v} | {','.join(seeds)} | {moved} | {per} | {fmt(m, s)} | {diff_txt} | {verdict} | {wall} |", file=out)
 
 if doc:
     law = law_filter or "N"
