@@ -92,6 +92,9 @@ if(TIDESURF_PYTHON3)
   # docs/results-apophis.md's point-by-point table), on a synthetic run whose verdicts are known.
   add_test(NAME seed_statements
            COMMAND ${TIDESURF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/test_seed_statements.py)
+  # The table's figures copied into docs/ with their provenance (scripts/plots/publish_table_figures.sh).
+  add_test(NAME publish_table_figures
+           COMMAND ${TIDESURF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/test_publish_table_figures.py)
 endif()
 
 # Fuzz harnesses (tests/fuzz): one ordinary program replays each committed corpus as a ctest

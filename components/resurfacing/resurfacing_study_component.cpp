@@ -596,7 +596,8 @@ OrientationMap map_orientation(const TableRun& run, const StudyCase& c, const St
 }
 
 /// Across the orientations: orientations.csv/png, and per facet the probability of >= 3 % and
-/// the mean expected resurfacing (DIR/surface.vtp, DIR/resurfacing_probability.csv/png).
+/// the mean expected resurfacing (DIR/surface.vtp, DIR/resurfacing_probability.csv/png,
+/// DIR/resurfacing_mean.png).
 void across_stage(const std::string& root, const std::vector<StudyCase>& cases, const std::vector<OrientationMap>& maps,
                   const StudySettings& set, const RunContext& ctx) {
   if (ctx.rank != 0) return;
@@ -627,8 +628,13 @@ void across_stage(const std::string& root, const std::vector<StudyCase>& cases, 
   write_file_atomic(root + "/resurfacing_probability.csv", csv);
   notes.push_back(plot("plot_resurfacing_map.py",
                        {root + "/resurfacing_probability.csv", root + "/resurfacing_probability.png", "--column",
-                        "probability_ge3_pct", "--title",
-                        "Probability over " + std::to_string(cases.size()) + " orientations of >= 3 % resurfacing (%)"}));
+                        "probability_ge3_pct", "--label", "orientations with >= 3 % (%)", "--title",
+                        "Probability over " + std::to_string(cases.size()) + " orientations of >= 3 % resurfacing"}));
+  // The mean over orientations shows where resurfacing happens when no facet reaches 3 %.
+  notes.push_back(plot("plot_resurfacing_map.py",
+                       {root + "/resurfacing_probability.csv", root + "/resurfacing_mean.png", "--column",
+                        "mean_expected_resurfacing_pct", "--label", "mean expected resurfaced area (%)", "--title",
+                        "Expected resurfacing, mean over " + std::to_string(cases.size()) + " orientations"}));
   // The seed paper's statements beside this run, point by point (docs/results-apophis.md).
   notes.push_back(plot("seed_statements.py", {root, "--out", root + "/seed_statements.md"}));
   for (const auto& n : notes)
@@ -658,7 +664,7 @@ ComponentInfo ResurfacingStudy::info() {
       "surface.vtp arrays expected_resurfacing_pct and expected_resurfacing_se_pct (a sweep's cases; a single run "
       "publishes surface.expected_resurfacing for output.vtk_surface and writes resurfacing_map.csv), "
       "resurfacing_map.png; across a sweep's orientations DIR/orientations.csv/png and DIR/surface.vtp with "
-      "probability_ge3_pct and mean_expected_resurfacing_pct per facet (DIR/resurfacing_probability.png), and "
+      "probability_ge3_pct and mean_expected_resurfacing_pct per facet (DIR/resurfacing_probability.png, DIR/resurfacing_mean.png), and "
       "DIR/seed_statements.md: the seed paper's seven resurfacing statements beside this run, each with an interval "
       "and a verdict (scripts/plots/seed_statements.py). (3) With "
       "`spot_checks`, a few of the table's patches from its most active bins are rerun live and printed beside the "
@@ -833,7 +839,7 @@ void ResurfacingStudy::after_sweep(const SweepOutcome& o) {
     for (const auto& line : spot) std::cout << "study: " << line << "\n";
   if (ctx.rank == 0 && !ctx.quiet)
     std::cout << "study: wrote " << o.root << "/response/, per orientation summary.json, surface.vtp, resurfacing_map.png; "
-              << o.root << "/orientations.csv, orientations.png, surface.vtp, resurfacing_probability.png\n";
+              << o.root << "/orientations.csv, orientations.png, surface.vtp, resurfacing_probability.png, resurfacing_mean.png\n";
 }
 
 std::vector<std::string> ResurfacingStudy::plan(const std::vector<int>& cores) const {

@@ -8,7 +8,8 @@ BINS_CSV is a tidesurf bins.csv with the header
 (one row per bin; empty bins have count 0 and mean/std "nan"). The figure follows the seed
 paper's statistical figure (Kim et al. 2023): x = initial slope (deg), y = slope variation
 (deg), colour = mean resurfaced area of the patches in the bin (%), each bin annotated with
-its mean and its patch count; empty bins are hatched grey.
+its mean, its standard error (two patches or more) and its patch count; empty bins are
+hatched grey.
 Needs python3, numpy and matplotlib (Debian: python3-matplotlib); nothing else.
 """
 import argparse
@@ -57,11 +58,13 @@ def main():
     ye = np.unique(np.concatenate([d[:, 2], d[:, 3]]))
     mean = np.full((len(ye) - 1, len(xe) - 1), np.nan)
     count = np.zeros_like(mean)
-    for lo, hi, dlo, dhi, n, m, *_ in d:
+    se = np.full_like(mean, np.nan)
+    for lo, hi, dlo, dhi, n, m, _sd, s in d:
         i = int(np.searchsorted(xe, lo))
         j = int(np.searchsorted(ye, dlo))
         count[j, i] = n
         mean[j, i] = m if n > 0 else np.nan
+        se[j, i] = s
 
     fig, ax = plt.subplots(figsize=(8, 6), constrained_layout=True)
     # Empty bins: a hatched grey background shows through the masked cells.
@@ -77,11 +80,13 @@ def main():
             xc, yc = 0.5 * (xe[i] + xe[i + 1]), 0.5 * (ye[j] + ye[j + 1])
             n = int(count[j, i])
             if n == 0:
-                ax.text(xc, yc, "0", ha="center", va="center", fontsize=7, color="0.5", zorder=2)
+                ax.text(xc, yc, "n=0", ha="center", va="center", fontsize=7, color="0.5", zorder=2)
                 continue
             m = mean[j, i]
             dark = m > 0.6 * vmax
-            ax.text(xc, yc, f"{m:.2g}\nn={n}", ha="center", va="center", fontsize=7,
+            # The standard error needs two patches; one patch shows its value alone.
+            err = f" ± {se[j, i]:.2g}" if n >= 2 and np.isfinite(se[j, i]) else ""
+            ax.text(xc, yc, f"{m:.2g}{err}\nn={n}", ha="center", va="center", fontsize=7,
                     color="white" if dark else "black", zorder=2)
     ax.set_xlim(xe[0], xe[-1])
     ax.set_ylim(ye[0], ye[-1])

@@ -73,6 +73,7 @@ def main():
                     help="hemispheres facing +AXIS and -AXIS (default x)")
     ap.add_argument("--column", default="expected_resurfacing_pct")
     ap.add_argument("--title", default="Expected resurfacing")
+    ap.add_argument("--label", default="expected resurfaced area (%)", help="the colour bar's label")
     a = ap.parse_args()
 
     cols = read_columns(a.facets_csv, ["cx_m", "cy_m", "cz_m", a.column])
@@ -84,7 +85,9 @@ def main():
     else:
         size = 12.0 * area / np.median(area)
     finite = val[np.isfinite(val)]
-    vmax = max(float(finite.max()) if finite.size else 0.0, 1e-9)
+    # An all-zero map keeps a readable scale (0-1) instead of a 1e-9 colour bar; the title says so.
+    vmax = float(finite.max()) if finite.size and finite.max() > 0 else 1.0
+    all_zero = not (finite.size and finite.max() > 0)
     norm = matplotlib.colors.Normalize(vmin=0.0, vmax=vmax)
     cmap = plt.get_cmap("inferno")
     _, u0, v0 = view_basis(a.axis, 1.0)  # both views share the screen extent
@@ -128,11 +131,14 @@ def main():
     ax.set_xlabel("longitude (deg, from +x toward +y)")
     ax.set_ylabel("latitude (deg)")
     ax.grid(alpha=0.3)
-    fig.colorbar(sc, ax=ax, label="expected resurfaced area (%)")
+    fig.colorbar(sc, ax=ax, label=a.label)
     w = area if area is not None and np.all(np.isfinite(area)) else np.ones(len(val))
     mean = float(np.sum(w[ok] * val[ok]) / np.sum(w[ok])) if ok.any() and np.sum(w[ok]) > 0 else math.nan
-    fig.suptitle(f"{a.title} ({len(val)} facets, area-weighted mean {mean:.3g} %)")
+    zero_note = ", zero on every facet" if all_zero else ""
+    fig.suptitle(f"{a.title} ({len(val)} facets, area-weighted mean {mean:.3g} %{zero_note})")
     fig.savefig(a.out_png, dpi=120)
+    if all_zero:
+        print(f"plot_resurfacing_map: column {a.column} is 0 on every facet; drawn on a 0-1 scale")
     print(f"plot_resurfacing_map: wrote {a.out_png}")
 
 

@@ -2,7 +2,7 @@
 """bench/validation/summarize.py on a synthetic results.csv whose answers are known: the
 verdicts (within / outside the spread), the paired t, the half_box rows taken from the full runs
 of half the box, the moved < 10 flag, and --doc writing between its markers (and refusing a file
-without them). Run by ctest as validation_summary."""
+without them), and the mean wall counting only whole walls. Run by ctest as validation_summary."""
 import os
 import subprocess
 import sys
@@ -14,8 +14,8 @@ header = ("variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,cou
           "peak_moving,skipped_s,steps,wall_s,porosity,depth_m,status,engine,law")
 
 
-def row(variant, box, grains, seed, moved, pct, status="ok", law=2):
-    return f"{variant},seed_table,poured,{box},{grains},{seed},34.5,3,2.5e-05,{moved},{moved},{pct},1,0,6e6,100,0.46,0.6,{status},x,{law}"
+def row(variant, box, grains, seed, moved, pct, status="ok", law=2, wall="100"):
+    return f"{variant},seed_table,poured,{box},{grains},{seed},34.5,3,2.5e-05,{moved},{moved},{pct},1,0,6e6,{wall},0.46,0.6,{status},x,{law}"
 
 
 rows = [header]
@@ -23,7 +23,8 @@ full8 = {1: 2.0, 2: 4.0, 3: 6.0}  # sd 2.0
 for s, p in full8.items():
     rows.append(row("full", 8, 7141, s, 40, p))
     rows.append(row("full", 4, 1785, s, 12 if s > 1 else 5, p + 0.1))  # the 8 m box's half_box
-    rows.append(row("skip_fine", 8, 7141, s, 40, p + 5.0))             # outside: +5 > 2 sd
+    rows.append(row("skip_fine", 8, 7141, s, 40, p + 5.0,              # outside: +5 > 2 sd
+                    wall="" if s == 3 else "100"))                     # seed 3 resumed: no whole wall
 rows.append(row("short_prep", 8, 7141, 1, 40, 9.9, status="stopped: energy"))  # not ok: ignored
 rows.append(row("full", 8, 7141, 4, 40, 99.0, law=1))                  # other law: filtered
 
@@ -52,6 +53,7 @@ with tempfile.TemporaryDirectory() as d:
     sk = [l for l in text.splitlines() if l.startswith("| skip_fine")]
     check(len(sk) == 1 and "+5.00 +- 0.00 (3 seeds" in sk[0] and "outside the spread (2.00)" in sk[0],
           f"skip_fine verdict: {sk}")
+    check(len(sk) == 1 and "| 100 (2 of 3 seeds) |" in sk[0], f"a resumed run's empty wall is not counted: {sk}")
     f4 = [l for l in text.splitlines() if l.startswith("| full") and "5 (5)" in l]
     check(len(f4) == 1 and "moved < 10 on seed 1" in f4[0], f"the 4 m full rows' flag: {f4}")
     doc = os.path.join(d, "doc.md")

@@ -89,6 +89,23 @@ TEST_F(PlotScripts, ResurfacingMapBothHemispheres) {
   EXPECT_TRUE(is_png(dir_ / "map.png"));
 }
 
+// A probability map with no facet at the threshold (an interim or quiet table) still draws, and
+// says so in its title, with its own colour-bar label.
+TEST_F(PlotScripts, AllZeroProbabilityMapSaysSo) {
+  std::ofstream f(dir_ / "prob.csv");
+  f << "facet,cx_m,cy_m,cz_m,area_m2,probability_ge3_pct\n";
+  for (int k = 0; k < 50; ++k) {
+    const double z = -1 + 2 * (k + 0.5) / 50, phi = 2.39996 * k, r = std::sqrt(1 - z * z);
+    f << k << "," << 100 * r * std::cos(phi) << "," << 100 * r * std::sin(phi) << "," << 100 * z << ",90,0\n";
+  }
+  f.close();
+  ASSERT_EQ(run("plot_resurfacing_map.py", "'" + (dir_ / "prob.csv").string() + "' '" + (dir_ / "prob.png").string() +
+                                               "' --column probability_ge3_pct --label 'orientations (%)'"),
+            0) << log();
+  EXPECT_TRUE(is_png(dir_ / "prob.png"));
+  EXPECT_NE(log().find("0 on every facet"), std::string::npos) << log();
+}
+
 TEST_F(PlotScripts, OrientationsFigure) {
   // Rows from the C++ writer for three orientations with different class figures.
   std::string csv = orientations_csv_header();
