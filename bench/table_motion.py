@@ -8,16 +8,19 @@ with moved grains, prints one Markdown row: initial slope, maximum slope change 
 the slope's range over the window (from RUN_DIR/<orientation>/facets.csv, the dynamics of a run
 of the table scenario), moved grains, resurfaced %, the first-motion time and the time of most
 grains moving (min from perigee), and the bed. It then counts the first motions by where they
-fall: in [-30, 0] min (the seed's "half hour before perigee"), within 10 min of perigee, and
-before -30 min, when the drive has barely begun. A motion long before the slope rises, or on a
-low slope, points to the bed's own relaxation rather than the tide: compare with the constant-
-drive controls of docs/results-apophis.md. Python 3 standard library only.
+fall: in [-30, 0] min (the seed's "half hour before perigee"), within 10 min of perigee, before
+-30 min, and after perigee. Whether a motion far from the largest slope change is the tide's or
+the bed's own is what the constant-drive controls of docs/results-apophis.md test. Python 3
+standard library only.
 """
 import csv
 import glob
 import json
 import os
 import sys
+
+KEYS = ("facet", "initial_slope_deg", "max_slope_change_deg", "resurfaced_pct", "first_motion_s", "most_moving_s",
+        "bed_seed")
 
 
 def main(argv):
@@ -31,9 +34,15 @@ def main(argv):
     facets = {}
     rows = []
     for f in files:
-        r = json.load(open(f))
-        if int(r["moved_count"]) == 0:
-            continue
+        try:
+            r = json.load(open(f))
+            if int(r["moved_count"]) == 0:
+                continue
+        except (KeyError, ValueError, json.JSONDecodeError) as e:
+            sys.exit(f"table_motion: {f}: {e!r}")
+        missing = [k for k in KEYS if k not in r]
+        if missing:
+            sys.exit(f"table_motion: {f}: no {', '.join(missing)} (a result.json of an older engine?)")
         o = os.path.basename(os.path.dirname(os.path.dirname(f)))
         if o not in facets:
             path = os.path.join(run, o, "facets.csv")

@@ -95,6 +95,9 @@ if(TIDESURF_PYTHON3)
   # The table's figures copied into docs/ with their provenance (scripts/plots/publish_table_figures.sh).
   add_test(NAME publish_table_figures
            COMMAND ${TIDESURF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/test_publish_table_figures.py)
+  # The table store's walls per slope class and its movers beside their drive (bench/table_*.py).
+  add_test(NAME table_tools
+           COMMAND ${TIDESURF_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/bench/test_table_tools.py)
 endif()
 
 # Fuzz harnesses (tests/fuzz): one ordinary program replays each committed corpus as a ctest

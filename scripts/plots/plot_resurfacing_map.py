@@ -86,8 +86,8 @@ def main():
         size = 12.0 * area / np.median(area)
     finite = val[np.isfinite(val)]
     # An all-zero map keeps a readable scale (0-1) instead of a 1e-9 colour bar; the title says so.
-    vmax = float(finite.max()) if finite.size and finite.max() > 0 else 1.0
     all_zero = not (finite.size and finite.max() > 0)
+    vmax = 1.0 if all_zero else float(finite.max())
     norm = matplotlib.colors.Normalize(vmin=0.0, vmax=vmax)
     cmap = plt.get_cmap("inferno")
     _, u0, v0 = view_basis(a.axis, 1.0)  # both views share the screen extent

@@ -35,10 +35,9 @@ for f in "${figures[@]}"; do cp "$run/${f#*:}" "$dest/${f%%:*}"; done
 
 # Provenance from the table's own record (python3 with json only).
 /usr/bin/env python3 - "$table" "$run" "$dest" "${figures[@]}" <<'EOF'
-import json, os, sys
+import csv, json, os, sys
 table, run, dest, figs = sys.argv[1], sys.argv[2], sys.argv[3], sys.argv[4:]
 t = json.load(open(table))
-import csv
 rows = list(csv.DictReader(open(os.path.join(os.path.dirname(table), "patches.csv"))))
 moved = sum(1 for r in rows if float(r.get("moved_count") or 0) > 0)
 lines = [

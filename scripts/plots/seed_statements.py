@@ -292,11 +292,12 @@ def table(run):
     response = os.path.join(folder, "response.json")
     interim = os.path.isfile(response) and json.load(open(response)).get("interim", False)
     if interim:  # finished_only: a view of a table still being computed
-        # How much of the surface borrows or lacks a measured bin, from the summaries (the worst orientation).
-        borrowed = max((100.0 * s.get("facets_from_neighbour_bin", 0) / max(1, s.get("facets", 1)) for s in summaries.values()),
-                       default=0.0)
-        lines[0] += (f" **An interim table** (finished_only: the pilot's finished patches only; up to {borrowed:.0f} % of "
-                     "the facets take a neighbouring bin's mean): the verdicts below follow the rules, but are not results.")
+        # How many facets lack a measured bin (a neighbour's mean or 0), from the summaries (the worst orientation).
+        unmeasured = max((100.0 * (s.get("facets_from_neighbour_bin", 0) + s.get("facets_zero_filled", 0)) /
+                          max(1, s.get("facets", 1)) for s in summaries.values()), default=0.0)
+        lines[0] += (f" **An interim table** (finished_only: the pilot's finished patches only; up to {unmeasured:.0f} % of "
+                     "the facets take a neighbouring bin's mean or 0): the verdicts below follow the rules, but are not "
+                     "results.")
     return "\n".join(lines) + "\n"
 
 
