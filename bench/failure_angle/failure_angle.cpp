@@ -8,6 +8,7 @@
 //     box=<m> [4]  count=<grains> [1785]  seed=<n> [1]  g=<m/s^2> [1e-4]
 //     floor=flat|rough [flat]   rough: the grains whose centre is below R_max are frozen
 //     prep=poured|carved [poured]   pile=<grains of the rubble pile, carved only> [11000]
+//     pileG=<the pile's G over Newton's, carved only> [1]   a faster collapse (docs/dem.md)
 //     rate=<deg/h> [10] (the seed's 4 h to a 40 deg slope)   max=<deg> [50]
 //     start=<deg> [0]  tilt to this slope at fast=<deg/h> [60] first, then at rate: skips
 //       the quiet start of the tilt (nothing moves below ~25 deg), measured in docs/dem.md
@@ -50,14 +51,14 @@ const char* const kTool = "failure_angle";
 const bench::Args kDefaults = {
     {"contact", "seed_table"}, {"box", "4"}, {"count", "1785"}, {"seed", "1"}, {"g", "1e-4"}, {"floor", "flat"},
     {"rate", "10"}, {"max", "50"}, {"threshold", "0.5"}, {"out", ""}, {"cache", "out/failure_angle_beds"},
-    {"prep", "poured"}, {"pile", "11000"}, {"start", "0"}, {"fast", "60"}, {"sleep", "off"},
+    {"prep", "poured"}, {"pile", "11000"}, {"pileG", "1"}, {"start", "0"}, {"fast", "60"}, {"sleep", "off"},
     {"trace", ""}, {"trace_every", "10"}};
 
 double number(const bench::Args& a, const std::string& key) { return bench::number(kTool, a, key); }
 
 }  // namespace
 
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   const auto a = bench::parse_args(kTool, argc, argv, kDefaults);
   DemParams p;
   p.Lx = p.Ly = number(a, "box");
@@ -119,6 +120,12 @@ int main(int argc, char** argv) {
     return 2;
   }
   spec.pile.count = static_cast<std::size_t>(number(a, "pile"));
+  const double pile_g_scale = number(a, "pileG");
+  if (!(pile_g_scale >= 1 && pile_g_scale <= 1e4)) {
+    std::fprintf(stderr, "failure_angle: pileG=%g: need a scale of Newton's G in [1, 1e4]\n", pile_g_scale);
+    return 2;
+  }
+  spec.pile.G *= pile_g_scale;
 
   // Beds are cached by what shapes them (build_bed is deterministic from these).
   Digest d;
@@ -130,6 +137,7 @@ int main(int argc, char** argv) {
   if (spec.preparation == BedPreparation::carved) {  // poured beds keep their cache names
     d.add(a.at("prep"));
     d.add_value(static_cast<std::uint64_t>(spec.pile.count));
+    if (pile_g_scale != 1) d.add_value(pile_g_scale);  // Newton's piles keep their cache names
   }
   const std::string cache = a.at("cache");
   std::filesystem::create_directories(cache);
@@ -140,7 +148,9 @@ int main(int argc, char** argv) {
     BedReport rep;
     BedCheckpoint cp;  // a killed build resumes; a carved bed keeps its rubble pile (.build.pile)
     cp.path = bed_path + ".build";
-    DemSystem b = build_bed(p, spec, seed, &rep, {}, cp);
+    // A carved bed's pile collapse is long: its progress goes to the log.
+    const BedProgressFn progress = [](const std::string& m) { std::printf("# %s\n", m.c_str()); std::fflush(stdout); };
+    DemSystem b = build_bed(p, spec, seed, &rep, spec.preparation == BedPreparation::carved ? progress : BedProgressFn{}, cp);
     std::printf("%s", rep.stages.c_str());
     std::printf("# bed built: %zu grains, porosity %.3f, bulk %.0f kg/m^3, depth %.3f m, "
                 "coordination %.2f, %s\n",
@@ -220,17 +230,30 @@ int main(int argc, char** argv) {
               "%.0f s wall (bed %.0f s)\n",
               threshold, crossed[0], crossed[1], crossed[2], wall, build_s);
   if (!a.at("out").empty()) {
+    const bool carved = spec.preparation == BedPreparation::carved;
     char row[512];
-    std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d,%s,%.3g,%s,%d\n",
+    std::snprintf(row, sizeof row, "%s,%.3g,%zu,%s,%llu,%.3g,%.3g,%.4f,%.4f,%.3f,%.5g,%.5g,%.2f,%.2f,%.2f,%.0f,%d,%s,%.3g,%s,%d,%s,%s\n",
                   a.at("contact").c_str(), p.Lx, s.size(), a.at("floor").c_str(),
                   static_cast<unsigned long long>(seed), g, number(a, "rate"), bed.depth,
                   bed.porosity, bed.coordination, s.k_n(), s.dt(), crossed[0], crossed[1],
                   crossed[2], wall, stopped.empty() ? 0 : 1, a.at("prep").c_str(), number(a, "start"),
-                  a.at("sleep").c_str(), kContactLawRevision);
+                  a.at("sleep").c_str(), kContactLawRevision,
+                  carved ? a.at("pile").c_str() : "", carved ? a.at("pileG").c_str() : "");
     bench::append_csv_row(a.at("out"),
                           "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,"
-                          "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg,sleep,law\n",
+                          "k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg,sleep,law,pile_grains,pile_g_scale\n",
                           row);
   }
   return 0;
+}
+
+// A bed the builder or the engine refuses (a pile too small to carve, a box too narrow) is a
+// message and exit code 2, not an abort.
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "%s: %s\n", kTool, e.what());
+    return 2;
+  }
 }

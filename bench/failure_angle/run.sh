@@ -4,8 +4,10 @@
 # time (one thread each), appending one row per run to bench/failure_angle/results.csv (small,
 # committed: a rerun skips what is there). Logs go to out/failure_angle/.
 #   bench/failure_angle/run.sh [CONFIG_FILTER] [SEEDS]    e.g.  run.sh seed_table "1 2 3 4 5"
-# Configurations: "contact box count floor prep start sleep" lines below (start: the slope reached
-# fast before the seed's rate, failure_angle's start=; sleep: the active set, off/coarse/fine);
+# Configurations: "contact box count floor prep start sleep [pileG [pile]]" lines below (start: the
+# slope reached fast before the seed's rate, failure_angle's start=; sleep: the active set,
+# off/coarse/fine; carved beds: pileG, the pile collapses under that many times Newton's G, and
+# pile, its grains, default 11000);
 # JOBS (default 2) runs at once; TOOL=<a copied failure_angle binary> keeps one engine.
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
@@ -21,11 +23,15 @@ fi
 results="$root/bench/failure_angle/results.csv"
 logs="$root/out/failure_angle"
 mkdir -p "$logs"
-[[ -f "$results" ]] || echo "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg,sleep,law" >"$results"
+[[ -f "$results" ]] || echo "contact,box_m,grains,floor,seed,g,rate_deg_per_h,depth_m,porosity,coordination,k_n,dt_s,deg_2pct,deg_10pct,deg_50pct,wall_s,stopped,prep,start_deg,sleep,law,pile_grains,pile_g_scale" >"$results"
 configs=(  # in the order they are worth running
   "seed_table 4 1785 flat poured 20 off"
   "seed_table 4 1785 flat poured 20 coarse"
   "seed_table 4 1785 flat poured 20 fine"
+  "seed_table 4 1785 flat carved 20 off 100"
+  "seed_table 2 446 flat carved 20 off 100 5000"
+  "seed_table 2 446 flat carved 20 off 10 5000"
+  "seed_table 2 446 flat carved 20 off 1 5000"
   "seed_table 4 1785 flat carved 20 off"
   "seed_table 4 1785 rough poured 20 off"
   "seed_table 4 5355 flat poured 20 off"
@@ -37,20 +43,21 @@ configs=(  # in the order they are worth running
   "0.006 4 1785 rough poured 20 off"
   "seed_table 8 7141 flat poured 20 off"
 )
-done_already() {  # contact box grains floor seed prep start sleep
+done_already() {  # contact box grains floor seed prep start sleep pileG pile
   [[ -f "$results" ]] && awk -F, -v c="$1" -v b="$2" -v n="$3" -v f="$4" -v s="$5" -v p="$6" -v t="$7" -v z="$8" \
-    -v law="${LAW:-2}" 'NR > 1 && $1 == c && $2 + 0 == b + 0 && $3 == n && $4 == f && $5 == s && $18 == p && $19 + 0 == t + 0 && ($20 == "" ? "off" : $20) == z && $21 == law { found = 1 } END { exit !found }' "$results"
+    -v G="$9" -v P="${10}" -v law="${LAW:-2}" 'NR > 1 && $1 == c && $2 + 0 == b + 0 && $3 == n && $4 == f && $5 == s && $18 == p && $19 + 0 == t + 0 && ($20 == "" ? "off" : $20) == z && $21 == law && (p != "carved" || (($22 == "" ? 11000 : $22) == P && ($23 == "" ? 1 : $23) + 0 == G + 0)) { found = 1 } END { exit !found }' "$results"
 }
 running=0
 for cfg in "${configs[@]}"; do
   [[ -n "$filter" && "$cfg" != *"$filter"* ]] && continue
-  read -r contact box count floor prep start sleep <<<"$cfg"
+  read -r contact box count floor prep start sleep pileG pile <<<"$cfg"
+  pileG=${pileG:-1} pile=${pile:-11000}
   for seed in $seeds; do
-    if done_already "$contact" "$box" "$count" "$floor" "$seed" "$prep" "$start" "$sleep"; then continue; fi
-    log="$logs/${contact}_${box}m_${count}_${floor}_${prep}_from${start}_sleep-${sleep}_s${seed}.log"
+    if done_already "$contact" "$box" "$count" "$floor" "$seed" "$prep" "$start" "$sleep" "$pileG" "$pile"; then continue; fi
+    log="$logs/${contact}_${box}m_${count}_${floor}_${prep}$([[ $prep == carved ]] && echo "_pile${pile}_G$pileG")_from${start}_sleep-${sleep}_s${seed}.log"
     echo "failure_angle: $cfg seed $seed -> $log" >&2
     "$tool" contact="$contact" box="$box" count="$count" floor="$floor" seed="$seed" prep="$prep" start="$start" \
-      sleep="$sleep" out="$results" cache="$root/out/failure_angle_beds" >"$log" 2>&1 &
+      sleep="$sleep" pile="$pile" pileG="$pileG" out="$results" cache="$root/out/failure_angle_beds" >"$log" 2>&1 &
     running=$((running + 1))
     if (( running >= jobs )); then wait -n; running=$((running - 1)); fi
   done

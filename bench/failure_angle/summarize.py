@@ -14,7 +14,8 @@ groups = OrderedDict()
 with open(path) as f:
     for r in csv.DictReader(f):
         key = (r.get("law") or "1", r["contact"], r["box_m"], r["grains"], r["floor"], r.get("prep") or "poured", r.get("start_deg") or "0",
-               r.get("sleep") or "off")
+               r.get("sleep") or "off",
+               (f'{r.get("pile_grains") or 11000}-grain pile at {r.get("pile_g_scale") or 1} G' if (r.get("prep") == "carved") else ""))
         groups.setdefault(key, []).append(r)
 
 
@@ -32,9 +33,9 @@ def stat(rows, col):
 
 print("| law | contact | box (m) | grains | depth (m) | floor | preparation | active set | porosity | coordination | seeds | 2 % moved (deg) | 10 % (deg) | 50 % (deg) | wall (s, mean) |")
 print("| --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- | --- |")
-for (law, c, box, n, floor, prep, start, sleep), rows in groups.items():
+for (law, c, box, n, floor, prep, start, sleep, pile), rows in groups.items():
     mean = lambda col: sum(float(r[col]) for r in rows) / len(rows)
     seeds = ",".join(r["seed"] for r in rows)
-    print(f"| {law} | {c} | {box} | {n} | {mean('depth_m'):.2f} | {floor} | {prep}{'' if start in ('0', '') else f' (fast to {start} deg)'} | "
+    print(f"| {law} | {c} | {box} | {n} | {mean('depth_m'):.2f} | {floor} | {prep}{f' ({pile})' if pile else ''}{'' if start in ('0', '') else f' (fast to {start} deg)'} | "
           f"{sleep} | {mean('porosity'):.3f} | {mean('coordination'):.2f} | {seeds} | {stat(rows, 'deg_2pct')} | "
           f"{stat(rows, 'deg_10pct')} | {stat(rows, 'deg_50pct')} | {mean('wall_s'):.0f} |")

@@ -274,6 +274,20 @@ void radial(const Active& a, double G, std::vector<double>& ax, std::vector<doub
     az[a.index[k]] = s * (a.z[k] - cz);
     inside += a.m[k];
   }
+  // An outer grain pulls on the inner mass, which does not pull back here: the shell field's
+  // net force on a lumpy pile is not zero and would drive the whole pile off. Newton's field
+  // has none, so remove it (the centre of mass stays at rest).
+  double fx = 0, fy = 0, fz = 0;
+  for (std::size_t k = 0; k < na; ++k) {
+    fx += a.m[k] * ax[a.index[k]];
+    fy += a.m[k] * ay[a.index[k]];
+    fz += a.m[k] * az[a.index[k]];
+  }
+  for (std::size_t k = 0; k < na; ++k) {
+    ax[a.index[k]] -= fx / a.mass;
+    ay[a.index[k]] -= fy / a.mass;
+    az[a.index[k]] -= fz / a.mass;
+  }
 }
 
 }  // namespace

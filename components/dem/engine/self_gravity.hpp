@@ -51,8 +51,9 @@
 namespace tidesurf::dem {
 
 /// radial: the shell theorem about the centre of mass (a grain feels the mass closer to the
-/// centre as a point there, and nothing of the mass farther out): the field of a free, nearly
-/// spherical rubble pile (rubble_pile.hpp), not of a patch.
+/// centre as a point there, and nothing of the mass farther out), less its net force (which
+/// Newton's field does not have): the field of a free, nearly spherical rubble pile
+/// (rubble_pile.hpp), not of a patch.
 enum class SelfGravityMode { none, slab, direct, radial };
 
 /// "none", "slab" or "direct". Throws std::invalid_argument naming the valid choices.

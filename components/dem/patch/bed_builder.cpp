@@ -261,18 +261,27 @@ DemSystem build_carved_bed(const DemParams& params, const BedSpec& spec, std::ui
     log << "rubble pile: " << pile_report.grains << " grains, radius " << pile_report.radius << " m, packing "
         << pile_report.packing_fraction << " inside half the radius, surface gravity " << pile_report.surface_gravity
         << " m/s^2, " << pile_report.simulated_time << " s (" << pile_report.simulated_time / pile_report.free_fall_time
-        << " free-fall times), KE " << pile_report.rest_ratio << "x the rest level\n";
+        << " free-fall times), KE " << pile_report.rest_ratio << "x the rest level, G " << spec.pile.G
+        << ", largest overlap " << pile_report.max_overlap << " R\n";
   else
     log << "rubble pile: " << pile.size() << " grains, from " << pile_path << "\n";
   CarvedPatch carved;
   int k = 1;
+  // A tile is a periodic box too: it needs 3 neighbour cells of 2 R_max + skin across.
+  const double narrowest_tile = 3.0 * (2.0 * spec.r_max + params.skin);
   for (;; ++k) {
     const std::size_t per_tile = static_cast<std::size_t>(std::llround(static_cast<double>(spec.count) / (k * k)));
     try {
       carved = carve_patch(pile, params.Lx / k, per_tile);
       break;
     } catch (const std::invalid_argument& e) {
-      if (k >= 6) throw std::invalid_argument(std::string("carved bed: ") + e.what());
+      if (k >= 6 || params.Lx / (k + 1) < narrowest_tile) {
+        std::ostringstream m;
+        m << "carved bed: the " << params.Lx / k << " m column does not fit inside the " << pile.size()
+          << "-grain pile (" << e.what() << "), and a narrower one would be below " << narrowest_tile
+          << " m (3 neighbour cells of 2 R_max + skin): raise pile_grains";
+        throw std::invalid_argument(m.str());
+      }
     }
   }
   log << "carved: " << k << " x " << k << " copies of a " << params.Lx / k << " m column " << carved.depth

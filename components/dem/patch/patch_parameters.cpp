@@ -40,6 +40,10 @@ void declare_patch_parameters(ParameterSet& p) {
            "docs/dem.md \"Carved beds\").");
   p.integer("pile_grains", text(static_cast<double>(b.pile.count)), "carved: grains in the rubble pile (the seed's 'just over 11,000').")
       .range(100, 1e7);
+  p.real("pile_gravity_scale", "1", "1",
+         "carved: the pile collapses under this many times Newton's G, sqrt(scale) times sooner; the packing is "
+         "the same while impacts overlap a small part of a radius (docs/dem.md \"Carved beds\" measures 1, 10, 100).")
+      .range(1, 1e4);
   p.real("r_min", "cm", text(b.r_min * 100, "cm"), "Smallest grain radius.").above(0);
   p.real("r_max", "cm", text(b.r_max * 100, "cm"), "Largest grain radius.").above(0);
   p.real("size_slope", "1", text(b.size_slope), "Cumulative power-law slope of the size distribution, N(>R) ~ R^-slope.").above(0);
@@ -156,6 +160,7 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
   P.bed.size_slope = p.real("size_slope");
   P.bed.preparation = dem::parse_bed_preparation(p.string("preparation"));
   P.bed.pile.count = static_cast<std::size_t>(p.integer("pile_grains"));
+  P.bed.pile.G = dem::RubblePileSpec{}.G * p.real("pile_gravity_scale");
   P.bed.bulk_density = p.real("bulk_density");
   P.seed = static_cast<std::uint64_t>(p.integer("seed"));
   P.tilt_time = p.real("tilt_time");

@@ -84,16 +84,17 @@ DemSystem build_rubble_pile(const DemParams& contact, const RadiusSampler& sampl
   const double g_surface = spec.G * M / (r_pile * r_pile);
   const double ke_rest = spec.rest_ke * M * g_surface * s.constants().r_min;
   const double t0 = s.time(), t_min = spec.min_free_fall_times * t_ff, t_max = spec.max_free_fall_times * t_ff;
-  double ke = 0;
+  double ke = 0, max_overlap = 0;
   while (true) {
     s.advance_to(s.time() + 0.05 * t_ff);
     ke = s.kinetic_energy();
+    max_overlap = std::max(max_overlap, s.max_overlap_ratio());
     const double t = s.time() - t0;
     if (progress) {
       std::ostringstream m;
       m.precision(3);
       m << "rubble pile: " << t / t_ff << " free-fall times of at most " << spec.max_free_fall_times
-        << ", KE " << ke / ke_rest << "x the rest level";
+        << ", KE " << ke / ke_rest << "x the rest level, largest overlap " << max_overlap << " R";
       progress(m.str());
     }
     if ((t >= t_min && ke < ke_rest) || t >= t_max) break;
@@ -124,6 +125,7 @@ DemSystem build_rubble_pile(const DemParams& contact, const RadiusSampler& sampl
     report->free_fall_time = t_ff;
     report->simulated_time = s.time() - t0;
     report->rest_ratio = ke / ke_rest;
+    report->max_overlap = max_overlap;
     report->steps = s.steps_taken();
   }
   return s;

@@ -18,7 +18,10 @@ namespace tidesurf::dem {
 struct RubblePileSpec {
   std::size_t count = 11000;     ///< grains in the pile (the seed's "just over 11,000")
   double cloud_fraction = 0.15;  ///< solid fraction of the initial random spherical cloud
-  double G = 6.67430e-11;        ///< m^3 kg^-1 s^-2 (tests raise it to collapse faster)
+  /// m^3 kg^-1 s^-2: Newton's by default. A larger G collapses the pile sqrt(G/G_N) times
+  /// sooner; the packing is the same while impacts overlap a small part of a radius
+  /// (PileReport::max_overlap; docs/dem.md "Carved beds" measures it).
+  double G = 6.67430e-11;
   /// The pile is at rest when KE < rest_ke M g R_min, g = G M / R^2 at its surface.
   double rest_ke = 1e-6;
   /// Simulated time limits, in free-fall times of the initial cloud (sqrt(3 pi/(32 G rho))).
@@ -34,6 +37,7 @@ struct PileReport {
   double free_fall_time = 0;  ///< s, of the initial cloud
   double simulated_time = 0;  ///< s
   double rest_ratio = 0;      ///< final KE over the rest level (<= 1: at rest)
+  double max_overlap = 0;     ///< largest overlap / smaller radius seen at the progress samples
   std::int64_t steps = 0;
   bool at_rest() const { return rest_ratio <= 1.0; }
 };

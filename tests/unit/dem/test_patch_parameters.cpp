@@ -50,6 +50,10 @@ TEST(PatchParameters, SeedTableAndCarvedBedAreParsed) {
   EXPECT_DOUBLE_EQ(P.params.seed_damping_min, 20.0);
   EXPECT_EQ(P.bed.preparation, dem::BedPreparation::carved);
   EXPECT_EQ(P.bed.pile.count, 5000u);
+  EXPECT_DOUBLE_EQ(P.bed.pile.G, dem::RubblePileSpec{}.G);  // Newton's unless scaled
+  const dem::PatchProtocol fast = protocol_of("preparation: carved\npile_gravity_scale: 100\n");
+  EXPECT_NEAR(fast.bed.pile.G, 100 * 6.67430e-11, 1e-20);
+  EXPECT_NE(refusal("pile_gravity_scale: 0.5\n").find("pile_gravity_scale"), std::string::npos);
 }
 
 TEST(PatchParameters, TheActiveSetIsParsedAndItsHysteresisChecked) {
@@ -97,7 +101,8 @@ TEST(PatchParameters, DeclaredDefaultsAreTheStructDefaults) {
       {"steps_per_collision", {P.params.steps_per_collision, d.steps_per_collision}},
       // the bed (BedSpec) and its seed
       {"particles", {double(P.bed.count), double(b.count)}}, {"r_min", {P.bed.r_min, b.r_min}},
-      {"pile_grains", {double(P.bed.pile.count), double(b.pile.count)}}, {"r_max", {P.bed.r_max, b.r_max}},
+      {"pile_grains", {double(P.bed.pile.count), double(b.pile.count)}},
+      {"pile_gravity_scale", {P.bed.pile.G, b.pile.G}}, {"r_max", {P.bed.r_max, b.r_max}},
       {"size_slope", {P.bed.size_slope, b.size_slope}}, {"bulk_density", {P.bed.bulk_density, b.bulk_density}},
       {"seed", {double(P.seed), double(D.seed)}},
       // the protocol (PatchProtocol) and its shortcuts (QuiescentSkip)

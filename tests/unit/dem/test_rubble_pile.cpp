@@ -78,6 +78,38 @@ TEST(RubblePile, RadialFieldMatchesDirectSummationOnASphere) {
   EXPECT_GT(aligned, 0.9 * counted);
 }
 
+// Newton's field exerts no net force on the pile; the bare shell field does on a lumpy one (an
+// outer grain pulls the inner mass, which does not pull back), and before 12-21 it drove a
+// 2000-grain pile off at a constant acceleration whose kinetic energy never came to rest.
+TEST(RubblePile, RadialFieldHasNoNetForce) {
+  const std::size_t n = 500;
+  std::mt19937_64 rng(9);
+  Particles p;
+  p.resize(n);
+  for (std::size_t k = 0; k < n; ++k) {  // a lopsided cloud: a sphere and a clump beside it
+    Vec3 u;
+    do u = Vec3(2 * uniform(rng) - 1, 2 * uniform(rng) - 1, 2 * uniform(rng) - 1);
+    while (u.squaredNorm() > 1.0);
+    const Vec3 x = (k % 5 == 0 ? Vec3(12.5, 10, 10) + 0.3 * u : Vec3(10, 10, 10) + 2.0 * u);
+    p.x[k] = x.x(); p.y[k] = x.y(); p.z[k] = x.z();
+    p.mass[k] = 1.0 + uniform(rng);
+    p.radius[k] = 1e-3;
+  }
+  SelfGravityOptions o;
+  o.mode = SelfGravityMode::radial;
+  o.G = 1.0;
+  std::vector<double> ax, ay, az;
+  self_gravity_acceleration(p, 40.0, 40.0, o, ax, ay, az, 1);
+  Vec3 F = Vec3::Zero();
+  double pull = 0;  // the scale: the sum of the grains' own pulls
+  for (std::size_t k = 0; k < n; ++k) {
+    F += p.mass[k] * Vec3(ax[k], ay[k], az[k]);
+    pull += p.mass[k] * Vec3(ax[k], ay[k], az[k]).norm();
+  }
+  ASSERT_GT(pull, 0.0);
+  EXPECT_LT(F.norm(), 1e-12 * pull);
+}
+
 // A pile of 600 grains (5-8 cm) collapsed under a radial field 1e4 times Newton's (so that it
 // takes seconds, not hours), carved as 2 x 2 columns of a 1.2 m patch and laid on the plane.
 TEST(RubblePile, SmallPileIsCarvedIntoASettledPeriodicBed) {
