@@ -11,7 +11,7 @@ endforeach()
 # them build these targets (`cmake --build build/release --target NAME`) instead of keeping
 # their own source lists: a tool is built with the project's flags and a half-edited family
 # outside the tool's closure cannot break it.
-foreach(tool failure_angle/failure_angle validation/patch_validation validation/active_energy shortcuts/shortcut_error
+foreach(tool failure_angle/failure_angle failure_angle/bed_profile validation/patch_validation validation/active_energy shortcuts/shortcut_error
              dem_vs_lammps/dem_tools dem_vs_lammps/friction_angle friction/angle_of_repose friction/build_bed
              validation/settle_probe)
   get_filename_component(name ${tool} NAME)

@@ -159,6 +159,7 @@ int run(int argc, char** argv) {
     b.save(bed_path);
     return b;
   }();
+  std::printf("# bed file %s (its depth profile: bed_profile)\n", bed_path.c_str());
   const BedReport bed = measure_bed(s);
   const double build_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   std::size_t frozen = 0;

@@ -21,14 +21,14 @@ double uniform(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) *
 
 double sphere_volume(double r) { return 4.0 / 3.0 * constants::pi * r * r * r; }
 
-/// Volume of the sphere (centre c, radius r) between heights a and b.
+}  // namespace
+
 double slab_volume(double c, double r, double a, double b) {
   const double lo = std::max(a - c, -r), hi = std::min(b - c, r);
   if (hi <= lo) return 0.0;
   auto F = [r](double u) { return constants::pi * (r * r * u - u * u * u / 3.0); };
   return F(hi) - F(lo);
 }
-}  // namespace
 
 std::vector<double> sample_radii(const BedSpec& spec, std::uint64_t seed) {
   auto refuse = [](const char* field, double value, const char* valid) {

@@ -112,4 +112,7 @@ DemSystem tile_bed(const DemSystem& unit, int nx, int ny);
 /// Measures packing, depth and coordination of a system (as in BedReport).
 BedReport measure_bed(const DemSystem& s);
 
+/// Volume (m^3) of the sphere of centre height c and radius r between the heights a and b.
+double slab_volume(double c, double r, double a, double b);
+
 }  // namespace tidesurf::dem

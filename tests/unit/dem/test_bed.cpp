@@ -33,6 +33,22 @@ TEST(DemBed, RadiiFollowTruncatedPowerLaw) {
   EXPECT_NE(sample_radii(spec, 12), r);
 }
 
+// The slab cut of a sphere (the packing's and bed_profile's solid fraction) against its closed
+// forms: whole, half, a cap of height h (pi h^2 (3r - h) / 3), nothing outside.
+TEST(DemBed, SlabVolumeOfASphereMatchesItsClosedForms) {
+  const double r = 0.1, c = 0.5, pi = 3.14159265358979323846;
+  EXPECT_NEAR(slab_volume(c, r, 0.0, 1.0), 4.0 / 3.0 * pi * r * r * r, 1e-15);
+  EXPECT_NEAR(slab_volume(c, r, 0.0, c), 2.0 / 3.0 * pi * r * r * r, 1e-15);
+  const double h = 0.03;
+  EXPECT_NEAR(slab_volume(c, r, c + r - h, 2.0), pi * h * h * (3 * r - h) / 3.0, 1e-15);
+  EXPECT_EQ(slab_volume(c, r, c + 1.5 * r, 2.0), 0.0);
+  EXPECT_NEAR(slab_volume(c, r, c + r, 2.0), 0.0, 1e-15);
+  // Slabs that tile the sphere's height sum to the whole.
+  double sum = 0;
+  for (int k = 0; k < 7; ++k) sum += slab_volume(c, r, 0.37 + 0.04 * k, 0.41 + 0.04 * k);
+  EXPECT_NEAR(sum, 4.0 / 3.0 * pi * r * r * r, 1e-15);
+}
+
 TEST(DemBed, ColumnPlacementHasNoOverlaps) {
   BedSpec spec;
   spec.count = 400;
