@@ -137,7 +137,8 @@ int run(int argc, char** argv) {
   if (spec.preparation == BedPreparation::carved) {  // poured beds keep their cache names
     d.add(a.at("prep"));
     d.add_value(static_cast<std::uint64_t>(spec.pile.count));
-    if (pile_g_scale != 1) d.add_value(pile_g_scale);  // Newton's piles keep their cache names
+    d.add_value(pile_g_scale);
+    d.add_value(spec.pile.settle_max_time);
   }
   const std::string cache = a.at("cache");
   std::filesystem::create_directories(cache);

@@ -307,11 +307,11 @@ DemSystem build_carved_bed(const DemParams& params, const BedSpec& spec, std::ui
     if (progress) {
       std::ostringstream m;
       m.precision(3);
-      m << "settling the carved bed on the plane: " << t << " s of at most " << spec.last_stage_max_time << " s, KE "
+      m << "settling the carved bed on the plane: " << t << " s of at most " << spec.pile.settle_max_time << " s, KE "
         << ke / ke_rest << "x the rest level";
       progress(m.str());
     }
-    if ((t >= spec.stage_min_time && ke < ke_rest) || t >= spec.last_stage_max_time) break;
+    if ((t >= spec.stage_min_time && ke < ke_rest) || t >= spec.pile.settle_max_time) break;
   }
   const double settle_time = s.time() - t0;
   log << "settled on the plane: g = " << g << " m/s^2, " << settle_time << " s, KE " << ke / ke_rest

@@ -177,7 +177,7 @@ std::string bed_key(const PatchProtocol& p) {
     d.add(to_string(b.preparation));
     d.add_value(static_cast<std::uint64_t>(b.pile.count));
     for (double v : {b.pile.cloud_fraction, b.pile.G, b.pile.rest_ke, b.pile.min_free_fall_times,
-                     b.pile.max_free_fall_times})
+                     b.pile.max_free_fall_times, b.pile.settle_max_time})
       d.add_value(v);
   }
   // Revision of build_bed's recipe: 2 = grains sorted in space (sort_spatially). Beds cached

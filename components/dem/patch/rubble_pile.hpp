@@ -27,6 +27,9 @@ struct RubblePileSpec {
   /// Simulated time limits, in free-fall times of the initial cloud (sqrt(3 pi/(32 G rho))).
   double min_free_fall_times = 3.0;
   double max_free_fall_times = 12.0;
+  /// s, the carved bed's settle on the plane at most: the column falls from its window's
+  /// ragged floor and compacts, which at 1e-4 m/s^2 took more than 300 s on 6 of 7 beds.
+  double settle_max_time = 1800.0;
 };
 
 struct PileReport {

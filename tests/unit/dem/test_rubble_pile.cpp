@@ -127,7 +127,7 @@ TEST(RubblePile, SmallPileIsCarvedIntoASettledPeriodicBed) {
   spec.pile.max_free_fall_times = 6.0;
   spec.pile.G = 6.674e-7;
   spec.stage_gravity = {1e-2};
-  spec.last_stage_max_time = 60.0;
+  spec.pile.settle_max_time = 60.0;
   BedReport rep;
   DemSystem s = build_bed(p, spec, 3, &rep);
   std::printf("%s", rep.stages.c_str());
