@@ -129,6 +129,7 @@ bool inert_patch_key(const std::string& key, const Parameters& p) {
                                                 "sleep_checks", "sleep_check_interval"};
   const bool active_set_key = std::find(std::begin(active_set_keys), std::end(active_set_keys), key) !=
                               std::end(active_set_keys);
+  if (key == "pile_gravity_scale") return p.string("preparation") != "carved";
   return active_set_key && p.real("sleep_speed") == 0.0;
 }
 

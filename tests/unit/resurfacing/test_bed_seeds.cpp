@@ -55,3 +55,20 @@ TEST(BedSeeds, TheUnitRunsOnItsBedAndSeveralBedsAreAnotherTable) {
   EXPECT_NE(dem_digest(d1), dem_digest(d5));
   EXPECT_THROW(study_with("{bed_seeds: 0}"), InputError);
 }
+
+// pile_gravity_scale (12-21) changes nothing on a poured bed: it stays out of a poured table's
+// digest (the committed Apophis table keeps its key), and a carved table is keyed by it.
+TEST(BedSeeds, ThePileGravityScaleKeysOnlyCarvedTables) {
+  const auto has = [](const std::vector<std::pair<std::string, std::string>>& d, const std::string& key) {
+    for (const auto& [k, v] : d)
+      if (k == key) return true;
+    return false;
+  };
+  const auto poured = dem_parameters(study_with("{pile_gravity_scale: 100}"));
+  EXPECT_FALSE(has(poured, "pile_gravity_scale"));
+  EXPECT_EQ(dem_digest(poured), dem_digest(dem_parameters(study_with("{}"))));
+  const auto carved1 = dem_parameters(study_with("{preparation: carved}"));
+  const auto carved100 = dem_parameters(study_with("{preparation: carved, pile_gravity_scale: 100}"));
+  EXPECT_TRUE(has(carved1, "pile_gravity_scale"));
+  EXPECT_NE(dem_digest(carved1), dem_digest(carved100));
+}
