@@ -54,7 +54,9 @@ for cfg in "${configs[@]}"; do
   pileG=${pileG:-1} pile=${pile:-11000}
   for seed in $seeds; do
     if done_already "$contact" "$box" "$count" "$floor" "$seed" "$prep" "$start" "$sleep" "$pileG" "$pile"; then continue; fi
-    log="$logs/${contact}_${box}m_${count}_${floor}_${prep}$([[ $prep == carved ]] && echo "_pile${pile}_G$pileG")_from${start}_sleep-${sleep}_s${seed}.log"
+    pile_tag=""
+    [[ $prep == carved ]] && pile_tag="_pile${pile}_G$pileG"
+    log="$logs/${contact}_${box}m_${count}_${floor}_${prep}${pile_tag}_from${start}_sleep-${sleep}_s${seed}.log"
     echo "failure_angle: $cfg seed $seed -> $log" >&2
     "$tool" contact="$contact" box="$box" count="$count" floor="$floor" seed="$seed" prep="$prep" start="$start" \
       sleep="$sleep" pile="$pile" pileG="$pileG" out="$results" cache="$root/out/failure_angle_beds" >"$log" 2>&1 &
