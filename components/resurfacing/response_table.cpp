@@ -20,10 +20,12 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// 17 digits: a value read back is the same double, so a live rerun of a patch can be compared
+// with the table's bit for bit (10 digits made a moving patch's rerun look different).
 std::string num(double v) {
   if (std::isnan(v)) return "nan";
   char b[40];
-  std::snprintf(b, sizeof b, "%.10g", v);
+  std::snprintf(b, sizeof b, "%.17g", v);
   return b;
 }
 

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 #include "components/resurfacing/spot_checks.hpp"
 
@@ -77,4 +79,22 @@ TEST(SpotChecks, TheLineAndTheCsvSayWhetherTheLiveRerunGaveTheTablesBits) {
   EXPECT_THAT(csv, HasSubstr(",different\n"));
   EXPECT_THAT(csv, HasSubstr(",other inputs\n"));
   EXPECT_THAT(csv, HasSubstr(",,,not rerun: its orientation 'q' is not among this run's; for now\n"));
+}
+
+// The committed table's patches.csv is what a spot check compares with: it must give back the
+// patch's own double (x/929 of the Apophis table, 1 grain, 0.0689089760101208 %, was reported
+// DIFFERENT when the file kept 10 digits).
+TEST(SpotChecks, PatchesCsvGivesBackTheSameDoublesForTheBitwiseComparison) {
+  ResponsePatch p = patch("x", 929, 22.8674499636744, 0.6155528465992188, 0.0689089760101208, 1);
+  p.first_motion_s = -1199.9939375727554;
+  p.unit_key = "fb1b390e11b6752e";
+  const std::string path = (std::filesystem::temp_directory_path() / "tidesurf_spot_patches.csv").string();
+  std::ofstream(path) << patches_csv({p});
+  const auto back = read_patches_csv(path);
+  ASSERT_EQ(back.size(), 1u);
+  EXPECT_EQ(back[0].resurfaced_pct, p.resurfaced_pct);
+  EXPECT_EQ(back[0].initial_slope_deg, p.initial_slope_deg);
+  EXPECT_EQ(back[0].first_motion_s, p.first_motion_s);
+  EXPECT_EQ(back[0].moved, 1);
+  std::filesystem::remove(path);
 }
