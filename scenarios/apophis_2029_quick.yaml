@@ -14,8 +14,8 @@
 # Taken from the committed table: every facet's expected resurfacing (the bin of its initial
 # slope and slope variation), hence the global fraction and its 95 % interval per orientation.
 # The DEM keys below are the table's; the table's digest is checked, so a change here is refused
-# with the differing key named. While the table is being computed across sessions, the
-# committed one is an interim view (its finished pilot patches) and every line says so.
+# with the differing key named. The committed table is whole (120 patches, 2026-12-21); a table
+# still being computed is shown as an interim view (its finished pilot patches), every line says so.
 # Recompute the table: scenarios/apophis_2029_table.yaml (its header gives the command and cost).
 scenario:
   name: apophis_2029_quick
