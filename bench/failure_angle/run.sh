@@ -43,9 +43,11 @@ configs=(  # in the order they are worth running
   "0.006 4 1785 rough poured 20 off"
   "seed_table 8 7141 flat poured 20 off"
 )
+# A carved bed holds k x k copies of a column, so its grain count may differ from the one asked
+# for by rounding (1784 for 1785): within 1 % it is the same configuration.
 done_already() {  # contact box grains floor seed prep start sleep pileG pile
   [[ -f "$results" ]] && awk -F, -v c="$1" -v b="$2" -v n="$3" -v f="$4" -v s="$5" -v p="$6" -v t="$7" -v z="$8" \
-    -v G="$9" -v P="${10}" -v law="${LAW:-2}" 'NR > 1 && $1 == c && $2 + 0 == b + 0 && $3 == n && $4 == f && $5 == s && $18 == p && $19 + 0 == t + 0 && ($20 == "" ? "off" : $20) == z && $21 == law && (p != "carved" || (($22 == "" ? 11000 : $22) == P && ($23 == "" ? 1 : $23) + 0 == G + 0)) { found = 1 } END { exit !found }' "$results"
+    -v G="$9" -v P="${10}" -v law="${LAW:-2}" 'NR > 1 && $1 == c && $2 + 0 == b + 0 && ($3 == n || (p == "carved" && ($3 - n) ^ 2 <= (n / 100) ^ 2)) && $4 == f && $5 == s && $18 == p && $19 + 0 == t + 0 && ($20 == "" ? "off" : $20) == z && $21 == law && (p != "carved" || (($22 == "" ? 11000 : $22) == P && ($23 == "" ? 1 : $23) + 0 == G + 0)) { found = 1 } END { exit !found }' "$results"
 }
 running=0
 for cfg in "${configs[@]}"; do
