@@ -4,6 +4,8 @@
 # time (one thread each), appending one row per run to bench/failure_angle/results.csv (small,
 # committed: a rerun skips what is there). Logs go to out/failure_angle/.
 #   bench/failure_angle/run.sh [CONFIG_FILTER] [SEEDS]    e.g.  run.sh seed_table "1 2 3 4 5"
+# CONFIG_FILTER: a whole configuration line below runs that line alone ("... carved 20 off 10"
+# is not "... carved 20 off 100"); any other text runs every line that contains it.
 # Configurations: "contact box count floor prep start sleep [pileG [pile]]" lines below (start: the
 # slope reached fast before the seed's rate, failure_angle's start=; sleep: the active set,
 # off/coarse/fine; carved beds: pileG, the pile collapses under that many times Newton's G, and
@@ -29,6 +31,7 @@ configs=(  # in the order they are worth running
   "seed_table 4 1785 flat poured 20 coarse"
   "seed_table 4 1785 flat poured 20 fine"
   "seed_table 4 1785 flat carved 20 off 100"
+  "seed_table 4 1785 flat carved 20 off 10"
   "seed_table 2 446 flat carved 20 off 100 5000"
   "seed_table 2 446 flat carved 20 off 10 5000"
   "seed_table 2 446 flat carved 20 off 1 5000"
@@ -51,7 +54,10 @@ done_already() {  # contact box grains floor seed prep start sleep pileG pile
 }
 running=0
 for cfg in "${configs[@]}"; do
-  [[ -n "$filter" && "$cfg" != *"$filter"* ]] && continue
+  if [[ -n "$filter" ]]; then  # a whole configuration line runs alone; anything else is a substring
+    if printf '%s\n' "${configs[@]}" | grep -qxF -- "$filter"; then [[ "$cfg" == "$filter" ]] || continue
+    else [[ "$cfg" == *"$filter"* ]] || continue; fi
+  fi
   read -r contact box count floor prep start sleep pileG pile <<<"$cfg"
   pileG=${pileG:-1} pile=${pile:-11000}
   for seed in $seeds; do
