@@ -52,12 +52,13 @@ done_already() {  # contact box grains floor seed prep start sleep pileG pile
   [[ -f "$results" ]] && awk -F, -v c="$1" -v b="$2" -v n="$3" -v f="$4" -v s="$5" -v p="$6" -v t="$7" -v z="$8" \
     -v G="$9" -v P="${10}" -v law="${LAW:-2}" 'NR > 1 && $1 == c && $2 + 0 == b + 0 && ($3 == n || (p == "carved" && ($3 - n) ^ 2 <= (n / 100) ^ 2)) && $4 == f && $5 == s && $18 == p && $19 + 0 == t + 0 && ($20 == "" ? "off" : $20) == z && $21 == law && (p != "carved" || (($22 == "" ? 11000 : $22) == P && ($23 == "" ? 1 : $23) + 0 == G + 0)) { found = 1 } END { exit !found }' "$results"
 }
+# A whole configuration line as the filter runs that line alone; any other text is a substring.
+exact=0
+[[ -n "$filter" ]] && printf '%s\n' "${configs[@]}" | grep -qxF -- "$filter" && exact=1
 running=0
 for cfg in "${configs[@]}"; do
-  if [[ -n "$filter" ]]; then  # a whole configuration line runs alone; anything else is a substring
-    if printf '%s\n' "${configs[@]}" | grep -qxF -- "$filter"; then [[ "$cfg" == "$filter" ]] || continue
-    else [[ "$cfg" == *"$filter"* ]] || continue; fi
-  fi
+  if (( exact )); then [[ "$cfg" == "$filter" ]] || continue
+  elif [[ -n "$filter" && "$cfg" != *"$filter"* ]]; then continue; fi
   read -r contact box count floor prep start sleep pileG pile <<<"$cfg"
   pileG=${pileG:-1} pile=${pile:-11000}
   for seed in $seeds; do

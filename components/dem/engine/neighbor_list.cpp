@@ -46,6 +46,12 @@ struct Grid {
   std::vector<int> cell_of;        // particle -> cell (-1 for lofted)
 };
 
+}  // namespace
+
+double narrowest_periodic_box(double r_max, double skin) { return 3.0 * (2.0 * r_max + skin); }
+
+namespace {
+
 Grid make_grid(const Particles& p, double Lx, double Ly, double cell) {
   Grid g;
   g.nx = static_cast<int>(std::floor(Lx / cell));

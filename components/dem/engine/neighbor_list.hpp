@@ -69,6 +69,10 @@ struct Contacts {
 void build_pair_list(const Particles& p, double Lx, double Ly, double skin, double mu_ref,
                      int threads, const PairList& old, PairList& out);
 
+/// The narrowest periodic box (m, either side) build_pair_list accepts for grains up to r_max:
+/// 3 neighbour cells of 2 r_max + skin. Callers that size a box check against it first.
+double narrowest_periodic_box(double r_max, double skin);
+
 /// The cached constants of pair (i, j), as build_pair_list and the bed reader set them.
 PairList::Pair make_pair(const Particles& p, std::int32_t i, std::int32_t j, double sx,
                          double sy, double mu_ref);

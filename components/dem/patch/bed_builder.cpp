@@ -11,6 +11,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "components/dem/engine/neighbor_list.hpp"
 #include "framework/json.hpp"
 
 namespace tidesurf::dem {
@@ -267,8 +268,8 @@ DemSystem build_carved_bed(const DemParams& params, const BedSpec& spec, std::ui
     log << "rubble pile: " << pile.size() << " grains, from " << pile_path << "\n";
   CarvedPatch carved;
   int k = 1;
-  // A tile is a periodic box too: it needs 3 neighbour cells of 2 R_max + skin across.
-  const double narrowest_tile = 3.0 * (2.0 * spec.r_max + params.skin);
+  // A tile is a periodic box too.
+  const double narrowest_tile = narrowest_periodic_box(spec.r_max, params.skin);
   for (;; ++k) {
     const std::size_t per_tile = static_cast<std::size_t>(std::llround(static_cast<double>(spec.count) / (k * k)));
     try {

@@ -1,5 +1,6 @@
 #include "components/dem/patch/patch_parameters.hpp"
 
+#include "components/dem/engine/neighbor_list.hpp"
 #include "components/dem/patch/patch_unit.hpp"
 #include "framework/angles.hpp"
 
@@ -41,8 +42,8 @@ void declare_patch_parameters(ParameterSet& p) {
   p.integer("pile_grains", text(static_cast<double>(b.pile.count)), "carved: grains in the rubble pile (the seed's 'just over 11,000').")
       .range(100, 1e7);
   p.real("pile_gravity_scale", "1", "1",
-         "carved: the pile collapses under this many times Newton's G, sqrt(scale) times sooner; the packing is "
-         "the same while impacts overlap a small part of a radius (docs/dem.md \"Carved beds\" measures 1, 10, 100).")
+         "carved: the pile collapses under this many times Newton's G, sqrt(scale) times sooner. Measured on 3 "
+         "seeds (docs/dem.md \"Carved beds\"): 10 fails within 0.3 +- 1.9 deg of 1; 100 was lower on 2 of 3.")
       .range(1, 1e4);
   p.real("r_min", "cm", text(b.r_min * 100, "cm"), "Smallest grain radius.").above(0);
   p.real("r_max", "cm", text(b.r_max * 100, "cm"), "Largest grain radius.").above(0);
@@ -153,8 +154,7 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
   P.bed.r_min = p.real("r_min");
   P.bed.r_max = p.real("r_max");
   if (!(P.bed.r_max > P.bed.r_min)) p.fail("r_max", "r_max must exceed r_min");
-  // The neighbour search needs 3 cells of 2 r_max + skin across the periodic box.
-  double min_box = std::max(4 * P.bed.r_max, 3 * (2 * P.bed.r_max + P.params.skin));
+  double min_box = std::max(4 * P.bed.r_max, dem::narrowest_periodic_box(P.bed.r_max, P.params.skin));
   if (P.params.Lx < min_box)
     p.fail("box", "the box must be at least " + std::to_string(min_box) + " m wide for r_max = " +
                       std::to_string(P.bed.r_max) + " m (3 neighbour cells of 2 r_max + skin)");

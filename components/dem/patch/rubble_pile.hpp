@@ -19,8 +19,8 @@ struct RubblePileSpec {
   std::size_t count = 11000;     ///< grains in the pile (the seed's "just over 11,000")
   double cloud_fraction = 0.15;  ///< solid fraction of the initial random spherical cloud
   /// m^3 kg^-1 s^-2: Newton's by default. A larger G collapses the pile sqrt(G/G_N) times
-  /// sooner; the packing is the same while impacts overlap a small part of a radius
-  /// (PileReport::max_overlap; docs/dem.md "Carved beds" measures it).
+  /// sooner (PileReport::max_overlap reports how deep its impacts press); docs/dem.md "Carved
+  /// beds" measures the carved bed's failure angle at 1, 10 and 100 times Newton's.
   double G = 6.67430e-11;
   /// The pile is at rest when KE < rest_ke M g R_min, g = G M / R^2 at its surface.
   double rest_ke = 1e-6;
