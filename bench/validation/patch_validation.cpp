@@ -15,6 +15,7 @@
 //     box=<m> [8]  count=<grains> [7141]  seed=<n> [1]
 //     slope=<deg> [38]  rise=<deg> [1.5]  g=<m/s^2> [2.5e-5]
 //     out=<csv> []  cache=<bed cache> [out/validation/beds]  work=<folder> [out/validation/work]
+//     threads=<n> [1]  DEM threads of the patch (results do not depend on it; the wall does)
 // The drive: |g| constant, the slope rising by `rise` as a Gaussian of 30 min sigma centred in
 // the 6 h window (as bench/shortcuts), downslope direction +x.
 #include <algorithm>
@@ -47,7 +48,7 @@ const char* const kTool = "patch_validation";
 const bench::Args kDefaults = {  // KEY=VALUE arguments and their defaults
     {"variant", "full"}, {"contact", "seed_table"}, {"prep", "poured"}, {"box", "8"}, {"count", "7141"},
     {"seed", "1"}, {"slope", "38"}, {"rise", "1.5"}, {"g", "2.5e-5"}, {"out", ""},
-    {"cache", "out/validation/beds"}, {"work", "out/validation/work"}};
+    {"cache", "out/validation/beds"}, {"work", "out/validation/work"}, {"threads", "1"}};
 
 double number(const bench::Args& a, const std::string& key) { return bench::number(kTool, a, key); }
 
@@ -104,7 +105,13 @@ int main(int argc, char** argv) {
   P.bed.preparation = parse_bed_preparation(a.at("prep"));
   P.seed = static_cast<std::uint64_t>(number(a, "seed"));
   P.checkpoint_minutes = 10.0;
-  P.threads = 1;
+  const double threads = number(a, "threads");
+  if (threads < 1 || threads > 64 || threads != std::floor(threads)) {
+    std::fprintf(stderr, "patch_validation: threads=%s: give a whole number of DEM threads from 1 to 64\n",
+                 a.at("threads").c_str());
+    return 2;
+  }
+  P.threads = static_cast<int>(threads);
   P.cache_dir = a.at("cache");
   P.active_set = ActiveSet{};  // the full computation; the variants below add their shortcut
   // A variant is one shortcut or several joined by '+' (active+short_prep: the combination
@@ -149,8 +156,9 @@ int main(int argc, char** argv) {
   const double prep0 = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const std::string header =
       "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,"
-      "peak_moving,skipped_s,steps,wall_s,porosity,depth_m,status,engine,law\n";
-  const std::string law = "," + std::to_string(kContactLawRevision) + "\n";  // contact_model.hpp
+      "peak_moving,skipped_s,steps,wall_s,porosity,depth_m,status,engine,law,threads\n";
+  // contact_model.hpp's law revision, and the thread count the wall was measured on
+  const std::string law = "," + std::to_string(kContactLawRevision) + "," + std::to_string(P.threads) + "\n";
   char lead[256];  // the row's inputs
   std::snprintf(lead, sizeof lead, "%s,%s,%s,%g,%zu,%llu,%g,%g,%g", variant.c_str(), a.at("contact").c_str(),
                 a.at("prep").c_str(), P.params.Lx, P.bed.count, static_cast<unsigned long long>(P.seed), slope, rise, g);
@@ -164,7 +172,7 @@ int main(int argc, char** argv) {
       if (c == ',' || c == '\n') c = ';';
     std::fprintf(stderr, "%s: stopped: %s\n", name, e.what());
     if (!a.at("out").empty())
-      bench::append_csv_row(a.at("out"), header, std::string(lead) + ",,,,,,,,,,stopped: " + why + "," + git_revision() + "\n");
+      bench::append_csv_row(a.at("out"), header, std::string(lead) + ",,,,,,,,,,stopped: " + why + "," + git_revision() + law);
     return 1;
   }
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - prep0;

@@ -26,7 +26,7 @@ fi
 results="$root/bench/validation/results.csv"
 logs="$root/out/validation/logs"
 mkdir -p "$logs"
-[[ -f "$results" ]] || echo "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,peak_moving,skipped_s,steps,wall_s,porosity,depth_m,status,engine,law" >"$results"
+[[ -f "$results" ]] || echo "variant,contact,prep,box_m,grains,seed,slope_deg,rise_deg,g,moved,counted,resurfaced_pct,peak_moving,skipped_s,steps,wall_s,porosity,depth_m,status,engine,law,threads" >"$results"
 running=0
 for seed in $seeds; do
   for v in $variants; do
