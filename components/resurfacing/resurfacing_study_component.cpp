@@ -311,19 +311,17 @@ TableRun response_stage(const std::string& root, const std::vector<StudyCase>& c
     for (std::size_t b = 0; b < batches.size(); ++b) {
       const auto& batch = batches[b];
       WorkUnitsOptions wo = units_options("study", set.threads, ctx);
-      // The time left before a unit has finished: a unit of the second batch reuses a tilted bed.
-      wo.unit_seconds = batches.size() > 1 && b == 1 ? cost.encounter_core_s() : cost.patch_core_s();
-      // A table built across sessions has measured units already: their mean wall is the better guess.
-      double stored_wall = 0;
-      std::size_t stored = 0;
+      // The time left before a unit has finished (a unit of the second batch reuses a tilted bed).
+      std::vector<double> batch_walls, earlier_walls;
       for (std::size_t u : batch) {
         PatchUnitResult res;
-        if (result_of(u, &res) && res.wall_s > 0) stored_wall += res.wall_s, ++stored;
+        if (result_of(u, &res)) batch_walls.push_back(res.wall_s);
       }
-      if (stored > 0) {
-        wo.unit_seconds = stored_wall / static_cast<double>(stored);
-        wo.unit_basis = "mean of " + std::to_string(stored) + " finished earlier";
-      }
+      for (const ResponsePatch& p : patches) earlier_walls.push_back(p.wall_s);
+      const UnitTimeGuess guess = guess_unit_time(
+          cost, batches.size() > 1 && b == 1 ? cost.encounter_core_s() : cost.patch_core_s(), batch_walls, earlier_walls);
+      wo.unit_seconds = guess.seconds;
+      wo.unit_basis = guess.basis;
       wo.before_first = [&](const std::function<void(const std::string&)>& progress) {
         dem::ensure_bed(protocol, dir + "/units", nullptr, log, progress);
       };

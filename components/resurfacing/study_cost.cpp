@@ -248,4 +248,28 @@ std::vector<std::string> table_cost_lines(const TableCost& t, const std::vector<
   return out;
 }
 
+UnitTimeGuess guess_unit_time(const PatchCost& cost, double model_s, const std::vector<double>& batch_walls,
+                              const std::vector<double>& earlier_walls) {
+  auto mean_of = [](const std::vector<double>& walls, double& mean) {
+    double sum = 0;
+    std::size_t n = 0;
+    for (double w : walls)
+      if (w > 0) sum += w, ++n;
+    mean = n ? sum / static_cast<double>(n) : 0.0;
+    return n;
+  };
+  UnitTimeGuess g;
+  if (const std::size_t n = mean_of(batch_walls, g.seconds)) {
+    g.basis = "mean of " + std::to_string(n) + " finished earlier";
+  } else if (const std::size_t m = mean_of(earlier_walls, g.seconds)) {
+    g.basis = "mean of the " + std::to_string(m) + " patches of the earlier round";
+  } else {
+    g.seconds = model_s;
+    g.basis = cost.active_set || cost.quiescent_skip
+                  ? "estimated with every step integrated: an upper bound, the shortcuts shorten it"
+                  : "estimated";
+  }
+  return g;
+}
+
 }  // namespace tidesurf

@@ -115,4 +115,16 @@ TableCost estimate_table_cost(const dem::PatchProtocol& protocol, double window_
 std::vector<std::string> table_cost_lines(const TableCost& cost, const std::vector<int>& cores,
                                           std::size_t beds_cached);
 
+/// The progress line's guess of one patch's wall before a unit of this run has finished, and
+/// where it comes from: the mean wall of this batch's patches finished earlier (a table built
+/// across sessions), else of the earlier rounds' patches (same protocol), else the cost model's
+/// `model_s`, which counts every step as integrated (an upper bound when the active set or the
+/// quiescent skip is on: the table's patches took 78-802 s against ~35 min estimated).
+struct UnitTimeGuess {
+  double seconds = 0;
+  std::string basis;
+};
+UnitTimeGuess guess_unit_time(const PatchCost& cost, double model_s, const std::vector<double>& batch_walls,
+                              const std::vector<double>& earlier_walls);
+
 }  // namespace tidesurf

@@ -202,3 +202,23 @@ TEST(StudyCost, FrictionAngleIsTheSeedsOneConstant) {
   ASSERT_NE(facet, nullptr);
   EXPECT_NE(facet->description.find("35 deg"), std::string::npos) << facet->description;
 }
+
+// The progress line's guess of a patch's wall: this batch's finished patches first, then the
+// earlier round's, and only then the cost model, said to be an upper bound when a shortcut is
+// on (the adaptive round of the Apophis table was announced at ~35 min a patch; it took 3-9 min).
+TEST(StudyCost, UnitTimeGuessPrefersMeasuredWallsOverTheModel) {
+  PatchCost cost;
+  cost.active_set = true;
+  UnitTimeGuess g = guess_unit_time(cost, 2000.0, {300.0, 0.0, 500.0}, {100.0});
+  EXPECT_DOUBLE_EQ(g.seconds, 400.0);  // the unmeasured (0) entry is not counted
+  EXPECT_EQ(g.basis, "mean of 2 finished earlier");
+  g = guess_unit_time(cost, 2000.0, {}, {200.0, 400.0, 0.0});
+  EXPECT_DOUBLE_EQ(g.seconds, 300.0);
+  EXPECT_EQ(g.basis, "mean of the 2 patches of the earlier round");
+  g = guess_unit_time(cost, 2000.0, {}, {});
+  EXPECT_DOUBLE_EQ(g.seconds, 2000.0);
+  EXPECT_NE(g.basis.find("upper bound"), std::string::npos) << g.basis;
+  cost.active_set = false;
+  g = guess_unit_time(cost, 2000.0, {}, {});
+  EXPECT_EQ(g.basis, "estimated");
+}
