@@ -106,6 +106,10 @@ for (law, contact, prep, box, slope, rise), variants in drives.items():
         wall = f"{sum(walls) / len(walls):.0f}" if walls else "-"
         if walls and len(walls) < len(seeds):
             wall += f" ({len(walls)} of {len(seeds)} seeds)"
+        # Walls on more than one DEM thread (column threads; rows before it ran on one).
+        threads = sorted({rows[x].get("threads") or "1" for x in seeds if rows[x]["wall_s"]})
+        if walls and threads != ["1"]:
+            wall += f" ({'/'.join(threads)} threads)"
         diff_txt, verdict = "-", "-"
         if v == "half_box" and len(seeds) >= 2 and len(full) >= 2 and not math.isnan(full_sd):
             # A half box of seed k is another pour than the full box of seed k: no pairs. The
