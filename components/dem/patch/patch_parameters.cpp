@@ -42,8 +42,9 @@ void declare_patch_parameters(ParameterSet& p) {
   p.integer("pile_grains", text(static_cast<double>(b.pile.count)), "carved: grains in the rubble pile (the seed's 'just over 11,000').")
       .range(100, 1e7);
   p.real("pile_gravity_scale", "1", "1",
-         "carved: the pile collapses under this many times Newton's G, sqrt(scale) times sooner. Measured on 3 "
-         "seeds (docs/dem.md \"Carved beds\"): 10 fails within 0.3 +- 1.9 deg of 1; 100 was lower on 2 of 3.")
+         "carved: the pile collapses under this many times Newton's G, sqrt(scale) times sooner. A shortcut with a "
+         "bias: on 4 m beds (5 seeds, docs/dem.md \"Carved beds\") 10 fails 1.0 +- 1.2 deg and 100 1.3 +- 2.1 deg "
+         "below 1.")
       .range(1, 1e4);
   p.real("r_min", "cm", text(b.r_min * 100, "cm"), "Smallest grain radius.").above(0);
   p.real("r_max", "cm", text(b.r_max * 100, "cm"), "Largest grain radius.").above(0);
