@@ -46,12 +46,6 @@ struct Grid {
   std::vector<int> cell_of;        // particle -> cell (-1 for lofted)
 };
 
-}  // namespace
-
-double narrowest_periodic_box(double r_max, double skin) { return 3.0 * (2.0 * r_max + skin); }
-
-namespace {
-
 Grid make_grid(const Particles& p, double Lx, double Ly, double cell) {
   Grid g;
   g.nx = static_cast<int>(std::floor(Lx / cell));
@@ -133,6 +127,8 @@ void for_candidates(const Grid& g, const Particles& p, std::size_t i, double Lx,
   }
 }
 }  // namespace
+
+double narrowest_periodic_box(double r_max, double skin) { return 3.0 * (2.0 * r_max + skin); }
 
 PairList::Pair make_pair(const Particles& p, std::int32_t i, std::int32_t j, double sx,
                          double sy, double mu_ref) {

@@ -155,7 +155,7 @@ dem::PatchProtocol patch_protocol_from(const Parameters& p, const std::string& o
   P.bed.r_min = p.real("r_min");
   P.bed.r_max = p.real("r_max");
   if (!(P.bed.r_max > P.bed.r_min)) p.fail("r_max", "r_max must exceed r_min");
-  double min_box = std::max(4 * P.bed.r_max, dem::narrowest_periodic_box(P.bed.r_max, P.params.skin));
+  const double min_box = dem::narrowest_periodic_box(P.bed.r_max, P.params.skin);
   if (P.params.Lx < min_box)
     p.fail("box", "the box must be at least " + std::to_string(min_box) + " m wide for r_max = " +
                       std::to_string(P.bed.r_max) + " m (3 neighbour cells of 2 r_max + skin)");
